@@ -1,48 +1,34 @@
-// pendular-post: run files → the numbers of the paper. Subcommand `summary`: per
-// triaxial run, the confinement, the smoothed peak deviator, ε1 at peak and the
-// friction angle sin Φ = (σ1 − σ3)/(σ1 + σ3) at peak; with --sample, the porosity after
-// compaction of the shared sample. Subcommand `envelope`: the Mohr-Coulomb envelope
-// (Φ, c with standard errors, residuals, R²) through the peak states of a group of runs,
-// and with --phi the cohesion for a fixed friction angle (postproc/mohr_coulomb.hpp).
+// pendular-post: run files → the numbers of the paper (docs/post-processing.md).
+//   summary   per triaxial run: confinement, smoothed peak deviator, ε1 at peak, friction
+//             angle sin Φ = (σ1 − σ3)/(σ1 + σ3) at peak; with --sample, the porosity after
+//             compaction of the shared sample.
+//   envelope  the Mohr-Coulomb envelope (Φ, c with standard errors, residuals, R²) through
+//             the peak states of one group of runs; with --phi, c for a fixed Φ.
+//   campaign  every run's peak state, the runs grouped by (state, suction, branch), an
+//             envelope per group, c, K_m at peak and <Fcap> against Sr, and the
+//             drying/wetting comparison, as CSV and JSON tables in --out DIR.
+// Exit status: 0 success, 2 bad input (a file, dataset or option; the message names it),
+// 1 anything else.
+#include "postproc/campaign.hpp"
+#include "postproc/errors.hpp"
 #include "postproc/mohr_coulomb.hpp"
-#include "postproc/peak.hpp"
+#include "postproc/run_summary.hpp"
 #include "postproc/stage_series.hpp"
+#include "postproc/swcc.hpp"
+#include "runfile/h5file.hpp"
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <numbers>
 #include <optional>
 
 namespace {
-// The state of one triaxial run at its peak deviator. σ3 is the mean of the two lateral
-// stresses (the servo holds both at the confinement; averaging removes their small
-// scatter). σ1 and σ3 are smoothed with the same window as q, so all refer to one state.
-struct RunPeak {
-  pendular::post::Peak peak;
-  double sigma1 = 0.0, sigma3 = 0.0, eps1 = 0.0;
-};
+using namespace pendular;
 
-RunPeak run_peak(const std::string& path, std::size_t window) {
-  using namespace pendular;
-  runfile::RunReader r(path);
-  const post::StageSeries t = post::read_stage(r, "triaxial");
-  const auto& q = t.at("q");
-  RunPeak out;
-  out.peak = post::find_peak(q, window);
-  const auto s1 = post::centred_moving_average(t.at("sigma1"), window);
-  std::vector<double> lateral(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i)
-    lateral[i] = 0.5 * (t.at("sigma2")[i] + t.at("sigma3")[i]);
-  const auto s3 = post::centred_moving_average(lateral, window);
-  out.sigma1 = s1[out.peak.index];
-  out.sigma3 = s3[out.peak.index];
-  out.eps1 = t.at("eps1")[out.peak.index];
-  return out;
-}
-
-int summary(const std::string& sample, const std::vector<std::string>& runs, std::size_t window) {
-  using namespace pendular;
+int summary(const std::string& sample, const std::vector<std::string>& runs,
+            const post::RunOptions& o) {
   if (!sample.empty()) {
     runfile::RunReader r(sample);
     const post::StageSeries c = post::read_stage(r, "compact");
@@ -50,37 +36,47 @@ int summary(const std::string& sample, const std::vector<std::string>& runs, std
                 sample.c_str(), c.at("porosity").back(), c.at("p").back() / 1e3,
                 c.at("coordination").back());
   }
-  std::printf("%-48s %10s %10s %8s %8s %7s\n", "run", "sigma3_kPa", "qpeak_kPa", "eps1", "phi_deg",
-              "peak");
+  std::printf("%-48s %-16s %10s %10s %8s %8s %7s\n", "run", "group", "sigma3_kPa", "qpeak_kPa",
+              "eps1", "phi_deg", "peak");
   for (const std::string& path : runs) {
-    const RunPeak p = run_peak(path, window);
+    const post::RunSummary p = post::summarise_run(path, o);
     const double phi =
-        std::asin((p.sigma1 - p.sigma3) / (p.sigma1 + p.sigma3)) * 180 / std::numbers::pi;
-    std::printf("%-48s %10.3f %10.3f %8.4f %8.2f %7s\n", path.c_str(), p.sigma3 / 1e3,
-                p.peak.value / 1e3, p.eps1, phi, p.peak.found ? "yes" : "NONE");
+        std::asin((p.sigma1_peak - p.sigma3_peak) / (p.sigma1_peak + p.sigma3_peak)) * 180 /
+        std::numbers::pi;
+    std::printf("%-48s %-16s %10.3f %10.3f %8.4f %8.2f %7s\n", path.c_str(), p.key.label().c_str(),
+                p.confinement / 1e3, p.q_peak / 1e3, p.eps1_peak, phi,
+                p.peak_found ? "yes" : "NONE");
   }
   return 0;
 }
 
 // Runs still hardening at the end have no peak state: they are listed and left out of
 // the fit (issue 6: flagged, never given their last value).
-int envelope(const std::vector<std::string>& runs, std::size_t window, const double* fixed_phi) {
-  using namespace pendular;
+int envelope(const std::vector<std::string>& runs, const post::RunOptions& o,
+             const double* fixed_phi) {
   std::vector<std::string> used;
   std::vector<post::PeakState> states;
+  std::optional<post::GroupKey> key;
   for (const std::string& path : runs) {
-    const RunPeak p = run_peak(path, window);
-    if (!p.peak.found) {
+    const post::RunSummary p = post::summarise_run(path, o);
+    if (key && !(*key == p.key))
+      throw post::InputError("envelope: '" + path + "' is in group '" + p.key.label() +
+                             "', the runs before it in group '" + key->label() +
+                             "'; an envelope is fitted to one group (pendular-post campaign "
+                             "groups runs itself)");
+    key = p.key;
+    if (!p.peak_found) {
       std::printf("excluded %s: no peak (still hardening at the end of the test)\n", path.c_str());
       continue;
     }
     used.push_back(path);
-    states.push_back({p.sigma1, p.sigma3});
+    states.push_back({p.sigma1_peak, p.sigma3_peak});
   }
   // Both fits before any table is printed: a refusal leaves no partial result behind.
   const post::EnvelopeFit f = post::fit_mohr_coulomb(states);
   std::optional<post::FixedPhiFit> g;
   if (fixed_phi) g = post::fit_cohesion_fixed_phi(states, *fixed_phi);
+  std::printf("group: %s\n", key->label().c_str());
   std::printf("%-48s %10s %10s %10s %10s %12s\n", "run", "sigma3_kPa", "sigma1_kPa", "s_kPa",
               "t_kPa", "residual_kPa");
   for (std::size_t i = 0; i < used.size(); ++i) {
@@ -108,6 +104,64 @@ int envelope(const std::vector<std::string>& runs, std::size_t window, const dou
   }
   return 0;
 }
+
+int campaign(const std::vector<std::string>& runs, const std::string& out,
+             const post::CampaignOptions& o, bool quiet) {
+  std::vector<post::RunSummary> summaries;
+  for (const std::string& path : runs) summaries.push_back(post::summarise_run(path, o.run));
+  const post::Campaign c = post::analyse_campaign(std::move(summaries), o);
+  post::write_campaign(c, out);
+  for (const std::string& w : c.warnings)
+    std::fprintf(stderr, "pendular-post: warning: %s\n", w.c_str());
+  if (quiet) return 0;
+  std::printf("%zu runs, %zu groups -> %s/\n", c.runs.size(), c.groups.size(), out.c_str());
+  for (const post::GroupResult& g : c.groups) {
+    std::printf("  %-20s %2zu runs, %2zu peaks: ", g.key.label().c_str(), g.runs.size(),
+                g.peak_runs.size());
+    if (!g.fit)
+      std::printf("no envelope (%s)", g.message.c_str());
+    else if (g.fit->has_uncertainty)
+      std::printf("phi = %.2f +- %.2f deg, c = %.3f +- %.3f kPa, R^2 = %.4f", g.fit->phi_deg,
+                  g.fit->phi_se_deg, g.fit->c / 1e3, g.fit->c_se / 1e3, g.fit->r_squared);
+    else
+      std::printf("phi = %.2f deg, c = %.3f kPa (2 points: exact, no uncertainty)", g.fit->phi_deg,
+                  g.fit->c / 1e3);
+    if (g.fixed) std::printf("; c(phi = %.2f) = %.3f kPa", c.dry_phi_deg, g.fixed->c / 1e3);
+    if (g.key.state == "wet") std::printf("; Sr = %.3g %%", g.sr_start.mean);
+    std::printf("\n");
+  }
+  return 0;
+}
+
+// Runs a command, mapping bad input (named in the message) to exit status 2.
+int guarded(const std::function<int()>& f) {
+  try {
+    h5::QuietErrors quiet; // the reader reports failures itself, in one line
+    return f();
+  } catch (const post::InputError& e) {
+    std::cerr << "pendular-post: " << e.what() << "\n";
+    return 2;
+  } catch (const h5::Error& e) { // not HDF5, not a run file, unknown format_version, no dataset
+    std::cerr << "pendular-post: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) { // a fit refused (too few states, ...)
+    std::cerr << "pendular-post: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pendular-post: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void add_run_options(CLI::App* cmd, post::RunOptions& o) {
+  cmd->add_option("--window", o.window, "moving-average window for the peak (series rows)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--residual-fraction", o.residual_fraction,
+                  "residual q: mean over this last fraction of the axial-strain range")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -116,45 +170,77 @@ int main(int argc, char** argv) {
   int code = 0;
   std::string sample;
   std::vector<std::string> runs;
-  std::size_t window = 5;
+  post::RunOptions run_options;
+
   CLI::App* s = app.add_subcommand("summary", "peak deviator and friction angle per triaxial run");
   s->add_option("runs", runs, "run.h5 files with a triaxial stage")
       ->required()
       ->check(CLI::ExistingFile);
   s->add_option("--sample", sample, "run.h5 of the compaction run")->check(CLI::ExistingFile);
-  s->add_option("--window", window, "moving-average window (series rows)")
-      ->check(CLI::Range(1, 1000));
-  s->callback([&] {
-    try {
-      code = summary(sample, runs, window);
-    } catch (const std::exception& e) {
-      std::cerr << "pendular-post: " << e.what() << "\n";
-      code = 1;
-    }
-  });
-  std::vector<std::string> group;
+  add_run_options(s, run_options);
+  s->callback([&] { code = guarded([&] { return summary(sample, runs, run_options); }); });
+
   double phi_deg = 0.0;
   CLI::App* e = app.add_subcommand(
       "envelope", "Mohr-Coulomb envelope (phi, c, standard errors) through the runs' peak states");
-  e->add_option("runs", group, "run.h5 files of one group (state, suction, branch)")
+  e->add_option("runs", runs, "run.h5 files of one group (state, suction, branch)")
       ->required()
       ->check(CLI::ExistingFile);
-  e->add_option("--window", window, "moving-average window (series rows)")
-      ->check(CLI::Range(1, 1000));
+  add_run_options(e, run_options);
   CLI::Option* phi_opt =
       e->add_option("--phi", phi_deg, "also fit c with the friction angle fixed (deg, e.g. dry)");
   e->callback([&] {
-    try {
-      code = envelope(group, window, phi_opt->count() ? &phi_deg : nullptr);
-    } catch (const std::exception& ex) {
-      std::cerr << "pendular-post: " << ex.what() << "\n";
-      code = 1;
-    }
+    code =
+        guarded([&] { return envelope(runs, run_options, phi_opt->count() ? &phi_deg : nullptr); });
   });
+
+  std::string out;
+  bool quiet = false;
+  double dry_phi = 0.0;
+  CLI::App* c = app.add_subcommand(
+      "campaign", "campaign tables (CSV, JSON): peaks, envelopes per group, c, Km and <Fcap> "
+                  "against Sr, drying/wetting comparison");
+  c->add_option("runs", runs, "run.h5 files with a triaxial stage (any groups)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--out", out, "directory for the tables (created if missing)")->required();
+  add_run_options(c, run_options);
+  CLI::Option* dry_phi_opt =
+      c->add_option("--dry-phi", dry_phi,
+                    "friction angle (deg) for the wet groups' fixed-phi cohesion "
+                    "(default: the campaign's dry envelope)");
+  dry_phi_opt->check(CLI::Range(0.0, 89.999));
+  c->add_flag("-q,--quiet", quiet, "no summary on stdout (warnings still on stderr)");
+  c->callback([&] {
+    code = guarded([&] {
+      post::CampaignOptions o;
+      o.run = run_options;
+      if (dry_phi_opt->count()) o.dry_phi_deg = dry_phi;
+      return campaign(runs, out, o, quiet);
+    });
+  });
+
+  std::string swcc_out;
+  CLI::App* w = app.add_subcommand(
+      "swcc", "soil-water characteristic curve of suction-path runs: one CSV row per level");
+  w->add_option("runs", runs, "run.h5 files with a suction_path stage")
+      ->required()
+      ->check(CLI::ExistingFile);
+  w->add_option("--out", swcc_out, "CSV file to write (FILE.part, then renamed)")->required();
+  w->callback([&] {
+    code = guarded([&] {
+      std::vector<post::Record> rows;
+      for (const std::string& r : runs)
+        for (post::Record& row : post::swcc_rows(r)) rows.push_back(std::move(row));
+      post::write_atomically(swcc_out, post::csv_text(post::swcc_columns(), rows));
+      return 0;
+    });
+  });
+
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const CLI::ParseError& err) {
+    return app.exit(err) == 0 ? 0 : 2;
   }
   return code;
 }

@@ -1,5 +1,6 @@
 #include "postproc/peak.hpp"
 #include <algorithm>
+#include <limits>
 
 namespace pendular::post {
 
@@ -24,6 +25,23 @@ Peak find_peak(const std::vector<double>& v, std::size_t window) {
   p.value = s[p.index];
   p.found = p.index + std::max<std::size_t>(window, 1) < s.size();
   return p;
+}
+
+double local_slope(const std::vector<double>& x, const std::vector<double>& y, std::size_t index,
+                   std::size_t window) {
+  const std::size_t n = std::min(x.size(), y.size());
+  const std::size_t half = std::max<std::size_t>(window, 3) / 2;
+  if (index >= n) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t lo = index >= half ? index - half : 0, hi = std::min(n, index + half + 1);
+  double xbar = 0.0, ybar = 0.0;
+  for (std::size_t k = lo; k < hi; ++k) xbar += x[k], ybar += y[k];
+  xbar /= double(hi - lo), ybar /= double(hi - lo);
+  double sxx = 0.0, sxy = 0.0; // centred sums (two-pass)
+  for (std::size_t k = lo; k < hi; ++k) {
+    sxx += (x[k] - xbar) * (x[k] - xbar);
+    sxy += (x[k] - xbar) * (y[k] - ybar);
+  }
+  return sxx > 0.0 ? sxy / sxx : std::numeric_limits<double>::quiet_NaN();
 }
 
 } // namespace pendular::post

@@ -1,12 +1,12 @@
 #include "postproc/stage_series.hpp"
-#include <stdexcept>
+#include "postproc/errors.hpp"
 
 namespace pendular::post {
 
 const std::vector<double>& StageSeries::at(const std::string& name) const {
   const auto it = columns.find(name);
   if (it == columns.end())
-    throw std::runtime_error("'" + run_path + "' has no series column '" + name + "'");
+    throw InputError("'" + run_path + "' has no series column '" + name + "'");
   return it->second;
 }
 
@@ -14,7 +14,7 @@ StageSeries read_stage(const runfile::RunReader& run, const std::string& stage) 
   int index = -1;
   for (const std::string& s : run.stages()) // "NN_name"
     if (s.size() > 3 && s.substr(3) == stage) index = std::stoi(s.substr(0, 2));
-  if (index < 0) throw std::runtime_error("'" + run.path() + "' has no stage '" + stage + "'");
+  if (index < 0) throw InputError("'" + run.path() + "' has no stage '" + stage + "'");
   const std::vector<double> stage_col = run.series("stage");
   StageSeries out;
   out.run_path = run.path();
@@ -25,7 +25,7 @@ StageSeries read_stage(const runfile::RunReader& run, const std::string& stage) 
       if (stage_col[i] == index) dst.push_back(all[i]);
   }
   if (out.size() == 0)
-    throw std::runtime_error("'" + run.path() + "' has no series rows for stage '" + stage + "'");
+    throw InputError("'" + run.path() + "' has no series rows for stage '" + stage + "'");
   return out;
 }
 

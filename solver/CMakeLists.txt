@@ -28,6 +28,7 @@ add_library(pendular_solver STATIC
   loading/equilibrium.cpp
   loading/triaxial.cpp
   loading/wetting.cpp
+  loading/initial_overlap.cpp
   io/scene.cpp
   io/state_file.cpp
   io/vtk_writer.cpp
@@ -40,9 +41,14 @@ target_link_libraries(pendular_solver PUBLIC pendular_runfile pendular_bridge Ei
 target_compile_definitions(pendular_solver PUBLIC PENDULAR_VERSION="${PROJECT_VERSION}-${PENDULAR_GIT_DESCRIBE}")
 vtk_module_autoinit(TARGETS pendular_solver MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
-add_executable(pendular-solve app/main.cpp)
-target_link_libraries(pendular-solve PRIVATE pendular_solver)
+# The command line as a library: pendular-solve is its main(), and tests/fuzz drives it
+# in-process (forked) without the executable's start-up.
+add_library(pendular_cli STATIC app/cli.cpp)
+target_link_libraries(pendular_cli PUBLIC pendular_solver)
 if(TARGET pendular_bridge_command)
-  target_link_libraries(pendular-solve PRIVATE pendular_bridge_command)
-  target_compile_definitions(pendular-solve PRIVATE PENDULAR_HAVE_BRIDGE_COMMAND)
+  target_link_libraries(pendular_cli PUBLIC pendular_bridge_command)
+  target_compile_definitions(pendular_cli PRIVATE PENDULAR_HAVE_BRIDGE_COMMAND)
 endif()
+
+add_executable(pendular-solve app/main.cpp)
+target_link_libraries(pendular-solve PRIVATE pendular_cli)

@@ -15,7 +15,7 @@ target_link_libraries(pendular_unit_tests PRIVATE pendular_solver GTest::gtest_m
 # One OpenMP thread per test process unless a test sets its own (ctest -j runs several
 # processes on 2 cores; spinning OpenMP barriers must not compete with each other).
 set(PENDULAR_TEST_ENV OMP_NUM_THREADS=1)
-gtest_discover_tests(pendular_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${PENDULAR_TEST_ENV}")
+gtest_discover_tests(pendular_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT "${PENDULAR_TEST_ENV}")
 
 add_executable(pendular_scenario_tests
   scenario/test_collision.cpp
@@ -43,7 +43,8 @@ endif()
 
 # Wet DEM: meniscus life cycle against the exact Young-Laplace solver, fusion detection,
 # wet packings.
-add_executable(pendular_wet_tests wet/test_meniscus_life_cycle.cpp wet/test_fusion.cpp wet/test_wet_packing.cpp)
+add_executable(pendular_wet_tests wet/test_meniscus_life_cycle.cpp wet/test_fusion.cpp wet/test_wet_packing.cpp
+  wet/test_force_balance.cpp wet/test_bridge_models.cpp)
 target_link_libraries(pendular_wet_tests PRIVATE pendular_solver GTest::gtest_main)
 gtest_discover_tests(pendular_wet_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${PENDULAR_TEST_ENV}")
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/postproc/CMakeLists.txt)
@@ -52,3 +53,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stability/CMakeLists.txt)
   add_subdirectory(stability)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
+# Campaigns: resume after a kill, and RUNNER=slurm on a local one-node cluster.
+add_subdirectory(studies)

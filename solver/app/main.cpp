@@ -1,47 +1,6 @@
-// pendular-solve: the solver's command line. Subcommands: run (a scene), keys (the scene
-// key reference), bridge (single liquid-bridge questions, when built with the bridge
-// library).
-#include "app/run_command.hpp"
-#include "io/scene.hpp"
-#include <CLI/CLI.hpp>
-#include <iostream>
-#ifdef PENDULAR_HAVE_BRIDGE_COMMAND
-#include "bridge/bridge_command.hpp"
-#endif
+// pendular-solve: see app/cli.cpp (the command line lives there so tests can call it).
+#include "app/cli.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"pendular-solve: DEM of wet granular media in the pendular regime"};
-  app.require_subcommand(1);
-  int exit_code = 0;
-
-  pendular::app::RunOptions run;
-  CLI::App* run_cmd = app.add_subcommand(
-      "run", "run a scene: writes DIR/run.h5, DIR/vtk/, DIR/run.pvd, DIR/run.log");
-  run_cmd->add_option("scene", run.scene_path, "scene file (TOML)")->required();
-  run_cmd->add_option("--out", run.out_dir, "output directory")->required();
-  run_cmd->add_option("--threads", run.threads,
-                      "OpenMP threads (results are identical for any count)");
-  run_cmd->add_option("--set", run.overrides,
-                      "override a scene key: section.key=value (repeatable)");
-  run_cmd->add_option("--from", run.from_state,
-                      "start from a state file written by a save_state stage");
-  run_cmd->add_flag("--quiet,-q", run.quiet, "no progress line");
-  run_cmd->callback([&] { exit_code = pendular::app::run_scene(run); });
-
-  bool markdown = false;
-  CLI::App* keys_cmd = app.add_subcommand("keys", "print the scene key reference");
-  keys_cmd->add_flag("--markdown", markdown, "as a Markdown table (docs/scenes.md)");
-  keys_cmd->callback([&] { std::cout << pendular::io::scene_keys_markdown(); });
-
-#ifdef PENDULAR_HAVE_BRIDGE_COMMAND
-  pendular::bridge::add_bridge_command(app, exit_code);
-#endif
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  return exit_code;
+  return pendular::app::solve_main(argc, argv);
 }

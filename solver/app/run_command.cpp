@@ -6,6 +6,7 @@
 #include "io/state_file.hpp"
 #include "loading/equilibrium.hpp"
 #include "loading/generation.hpp"
+#include "loading/initial_overlap.hpp"
 #include "loading/triaxial.hpp"
 #include "loading/wetting.hpp"
 #include "runfile/schema.hpp"
@@ -66,6 +67,9 @@ physics::CapillaryParams capillary_params(const io::Scene& s) {
   p.branch = s.capillary.branch == "drying" ? physics::HydraulicBranch::drying
                                             : physics::HydraulicBranch::wetting;
   p.detect_fusion = s.capillary.detect_fusion;
+  p.model = s.capillary.model == "exact"      ? bridge::BridgeModel::exact
+            : s.capillary.model == "toroidal" ? bridge::BridgeModel::toroidal
+                                              : bridge::BridgeModel::table;
   return p;
 }
 
@@ -128,6 +132,11 @@ int run_scene(const RunOptions& o) {
     } catch (const std::exception& e) {
       return refuse("option '--from' = '" + o.from_state + "' is invalid: " + e.what());
     }
+    // The initial-state rule (docs/physics.md, "Initial overlaps"): finite particles, and
+    // no overlap larger than loading::kMaxInitialOverlap of the smaller radius.
+    if (const std::string bad = loading::check_initial_state(sim.particles, sim.walls);
+        !bad.empty())
+      return refuse("option '--from' = '" + o.from_state + "' is invalid: " + bad);
     if (wet_state && !scene.capillary.enabled)
       return refuse("option '--from' = '" + o.from_state +
                     "' holds a wet state (menisci) but the scene has no [capillary] section: "

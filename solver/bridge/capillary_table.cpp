@@ -1,4 +1,5 @@
 #include "bridge/capillary_table.hpp"
+#include "bridge/toroidal.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -68,6 +69,20 @@ CapillaryTable CapillaryTable::build(const CapillaryConditions& c, double rmin, 
   return t;
 }
 
+CapillaryTable CapillaryTable::solved(const CapillaryConditions& c, double rmin, double rmax,
+                                      BridgeModel model) {
+  if (auto m = c.validate(); !m.empty()) throw std::invalid_argument(m);
+  check_range(rmin, rmax);
+  if (model == BridgeModel::table)
+    throw std::invalid_argument("CapillaryTable::solved: the table model is built, not solved");
+  CapillaryTable t;
+  t.cond_ = c;
+  t.rmin_ = rmin;
+  t.rmax_ = rmax;
+  t.model_ = model;
+  return t;
+}
+
 CapillaryTable CapillaryTable::from_table(const CapillaryConditions& c, double rmin, double rmax,
                                           BridgeTable table) {
   if (auto m = c.validate(); !m.empty()) throw std::invalid_argument(m);
@@ -86,6 +101,7 @@ CapillaryTable CapillaryTable::from_table(const CapillaryConditions& c, double r
 }
 
 bool CapillaryTable::covers(double Ra, double Rb) const noexcept {
+  if (model_ != BridgeModel::table) return false;
   const double lo = std::min(Ra, Rb), hi = std::max(Ra, Rb);
   return lo >= rmin_ * (1 - 1e-12) && hi <= rmax_ * (1 + 1e-12);
 }
@@ -96,8 +112,10 @@ PairBridge CapillaryTable::exact(double Ra, double Rb, double Un) const noexcept
   const double R1 = std::min(Ra, Rb), R2 = std::max(Ra, Rb);
   const BridgeCase bc{R2 / R1, cond_.suction * R2 / cond_.surface_tension, cond_.contact_angle};
   if (!validate(bc).empty() || !(R1 > 0.0)) return p;
-  const ExactSolver s(bc, {1e-10, 20000});
-  const Bridge b = s.at_separation(std::max(Un, 0.0) / R2);
+  const double S = std::max(Un, 0.0) / R2;
+  const Bridge b = model_ == BridgeModel::toroidal
+                       ? ToroidalModel(bc).at_separation(S)
+                       : ExactSolver(bc, {1e-10, 20000}).at_separation(S);
   if (!b.exists) return p;
   p.exists = true;
   p.force = 2.0 * pi * cond_.surface_tension * R2 * b.force;
@@ -113,8 +131,9 @@ double CapillaryTable::rupture_separation(double Ra, double Rb) const noexcept {
     fallbacks_.fetch_add(1, std::memory_order_relaxed);
     const BridgeCase bc{R2 / R1, cond_.suction * R2 / cond_.surface_tension, cond_.contact_angle};
     if (!validate(bc).empty() || !(R1 > 0.0)) return 0.0;
-    const ExactSolver s(bc, {1e-10, 20000});
-    return s.rupture().exists ? s.rupture().separation * R2 : 0.0;
+    const Rupture rup = model_ == BridgeModel::toroidal ? ToroidalModel(bc).rupture()
+                                                        : ExactSolver(bc, {1e-10, 20000}).rupture();
+    return rup.exists ? rup.separation * R2 : 0.0;
   }
   return R2 * table_.rupture_separation(R2 / R1, cond_.suction * R2 / cond_.surface_tension);
 }
@@ -156,6 +175,31 @@ double CapillaryTable::force(double Ra, double Rb, double Un) const noexcept {
   }
   const double R1 = std::min(Ra, Rb), R2 = std::max(Ra, Rb);
   const double f = table_.force_at(R2 / R1, cond_.suction * R2 / cond_.surface_tension, Un / R2);
+  return f < 0.0 ? -1.0 : 2.0 * pi * cond_.surface_tension * R2 * f; // F = 2πγR2·F*
+}
+
+void CapillaryTable::fill_profile(double Ra, double Rb, MeniscusProfile& p) const noexcept {
+  p = MeniscusProfile{};
+  const double R1 = std::min(Ra, Rb), R2 = std::max(Ra, Rb);
+  p.R2 = R2;
+  if (!covers(Ra, Rb) || !(R2 > 0.0)) {
+    p.s_rup = -1.0;
+    return;
+  }
+  // The same r, u* and S*_rup as force(Ra, Rb, Un) computes at every call.
+  const double r = R2 / R1, u = cond_.suction * R2 / cond_.surface_tension;
+  p.s_rup = table_.rupture_separation(r, u);
+  const double f0 = table_.force_at(r, u, p.s_rup, 0.0, p.window);
+  p.contact_force = f0 < 0.0 ? -1.0 : 2.0 * pi * cond_.surface_tension * R2 * f0;
+}
+
+double CapillaryTable::force(double Ra, double Rb, double Un, MeniscusProfile& p) const noexcept {
+  if (!(p.R2 > 0.0)) fill_profile(Ra, Rb, p);
+  if (p.s_rup < 0.0) return force(Ra, Rb, Un); // outside the radius range
+  if (Un <= 0.0) return p.contact_force;       // S* <= 0: the value at contact (ξ = 1)
+  const double R2 = p.R2, R1 = std::min(Ra, Rb);
+  const double f = table_.force_at(R2 / R1, cond_.suction * R2 / cond_.surface_tension, p.s_rup,
+                                   Un / R2, p.window);
   return f < 0.0 ? -1.0 : 2.0 * pi * cond_.surface_tension * R2 * f; // F = 2πγR2·F*
 }
 

@@ -20,6 +20,11 @@
 
 namespace pendular::bridge {
 
+/// How the capillary law gets a bridge: interpolated in the table of Young-Laplace solutions
+/// (the DEM default), solved exactly at every evaluation (verification: milliseconds per
+/// meniscus-step), or from the toroidal approximation at every evaluation (docs/bridge.md).
+enum class BridgeModel { table, exact, toroidal };
+
 struct CapillaryConditions {
   double suction = 0.0;         ///< Δu = u_gas − u_liquid, Pa, >= 0
   double surface_tension = 0.0; ///< γ, N/m, > 0
@@ -45,11 +50,27 @@ struct PairBridge {
   double delta_a = 0.0, delta_b = 0.0; ///< rad
 };
 
+/// The capillary law's per-meniscus cache (filled by CapillaryTable::force on first use): what
+/// a lookup at the pair's fixed radii needs, so that a step does a 1-D interpolation in ξ
+/// (stretched bridge) or nothing at all (Un ≤ 0: the contact force). A pure function of the
+/// pair's radii, the table and the current ξ cell: it may be dropped (reset to {}) at any
+/// time, and must be reset when the table changes.
+struct MeniscusProfile {
+  double R2 = 0.0;            ///< m, larger radius; 0: not filled yet
+  double s_rup = 0.0;         ///< S*_rup(r, u*); −1: pair outside the radius range (exact solver)
+  double contact_force = 0.0; ///< N, the force at Un ≤ 0
+  BridgeTable::ForceWindow window;
+};
+
 class CapillaryTable {
 public:
   /// Throws std::invalid_argument (message names the quantity and range) on invalid input.
   static CapillaryTable build(const CapillaryConditions& c, double radius_min, double radius_max,
                               const CapillaryResolution& res = {});
+  /// No table: every lookup solves the bridge with `model` (exact or toroidal), for any
+  /// pair; the table model is refused (use build).
+  static CapillaryTable solved(const CapillaryConditions& c, double radius_min, double radius_max,
+                               BridgeModel model);
   /// From a stored dimensionless table (HDF5); checks that it covers the radius range.
   static CapillaryTable from_table(const CapillaryConditions& c, double radius_min,
                                    double radius_max, BridgeTable table);
@@ -57,15 +78,16 @@ public:
   // Copyable and movable (a suction path rebuilds the table at each stage); the fallback
   // counter is carried over.
   CapillaryTable(const CapillaryTable& o)
-      : cond_(o.cond_), rmin_(o.rmin_), rmax_(o.rmax_), table_(o.table_),
+      : cond_(o.cond_), rmin_(o.rmin_), rmax_(o.rmax_), model_(o.model_), table_(o.table_),
         fallbacks_(o.fallbacks()) {}
   CapillaryTable(CapillaryTable&& o) noexcept
-      : cond_(o.cond_), rmin_(o.rmin_), rmax_(o.rmax_), table_(std::move(o.table_)),
-        fallbacks_(o.fallbacks()) {}
+      : cond_(o.cond_), rmin_(o.rmin_), rmax_(o.rmax_), model_(o.model_),
+        table_(std::move(o.table_)), fallbacks_(o.fallbacks()) {}
   CapillaryTable& operator=(CapillaryTable o) noexcept {
     cond_ = o.cond_;
     rmin_ = o.rmin_;
     rmax_ = o.rmax_;
+    model_ = o.model_;
     table_ = std::move(o.table_);
     fallbacks_.store(o.fallbacks(), std::memory_order_relaxed);
     return *this;
@@ -80,22 +102,34 @@ public:
   /// The force only (N, attractive), negative beyond rupture: the DEM step's lookup. Equal
   /// to at(Ra, Rb, Un).force where the bridge exists.
   double force(double Ra, double Rb, double Un) const noexcept;
+  /// force(Ra, Rb, Un) through the pair's profile `p` (filled on first use, then reused; see
+  /// MeniscusProfile). Exists exactly where force(Ra, Rb, Un) does; the force agrees with it
+  /// to round-off (tests/wet). Hot kernel: reads `p` (and the table when ξ changes cell),
+  /// writes `p` only.
+  double force(double Ra, double Rb, double Un, MeniscusProfile& p) const noexcept;
   /// Largest rupture separation over all pairs in the radius range (neighbour-grid reach).
   double max_rupture_separation() const noexcept;
 
+  /// Whether the table answers this pair (false for every pair of a solved model).
   bool covers(double Ra, double Rb) const noexcept;
+  BridgeModel model() const { return model_; }
   const CapillaryConditions& conditions() const { return cond_; }
   double radius_min() const { return rmin_; }
   double radius_max() const { return rmax_; }
   const BridgeTable& table() const { return table_; }
-  /// Lookups outside the radius range answered by the exact solver so far.
+  /// Lookups answered by solving the bridge (pairs outside the radius range, or every
+  /// lookup of a solved model) so far.
   std::uint64_t fallbacks() const { return fallbacks_.load(std::memory_order_relaxed); }
 
 private:
   CapillaryTable() = default;
+  /// The bridge solved for this pair with the exact solver (table model: the fallback
+  /// outside the radius range) or the toroidal approximation.
   PairBridge exact(double Ra, double Rb, double Un) const noexcept;
+  void fill_profile(double Ra, double Rb, MeniscusProfile& p) const noexcept;
   CapillaryConditions cond_;
   double rmin_ = 0.0, rmax_ = 0.0;
+  BridgeModel model_ = BridgeModel::table;
   BridgeTable table_;
   mutable std::atomic<std::uint64_t> fallbacks_{0};
 };

@@ -228,6 +228,31 @@ double BridgeTable::force_at(double r, double u, double S) const noexcept {
   return std::exp(acc);
 }
 
+double BridgeTable::force_at(double r, double u, double s_rup, double S,
+                             ForceWindow& w) const noexcept {
+  if (!(S <= s_rup)) return -1.0; // beyond the (interpolated) rupture edge, as in locate()
+  const double xi = std::sqrt(1.0 - std::max(S, 0.0) / s_rup);
+  const Stencil sx = stencil(xi, 0.0, 1.0 / (spec_.n_xi - 1), spec_.n_xi);
+  if (sx.first != w.first) { // ξ left the window's cell: contract the (r, u*) stencils again
+    const Stencil sr = r_stencil(r), su = u_stencil(u);
+    for (double& g : w.ln_force) g = 0.0;
+    for (int a = 0; a < sr.count; ++a)
+      for (int b = 0; b < su.count; ++b) {
+        const double wab = sr.w[a] * su.w[b];
+        const double* base =
+            &nodes_[((static_cast<std::size_t>(sr.first + a) * spec_.n_u + su.first + b) *
+                         spec_.n_xi +
+                     sx.first) *
+                    n_fields];
+        for (int c = 0; c < sx.count; ++c) w.ln_force[c] += wab * base[c * n_fields + force_f];
+      }
+    w.first = sx.first;
+  }
+  double acc = 0.0;
+  for (int c = 0; c < sx.count; ++c) acc += sx.w[c] * w.ln_force[c];
+  return std::exp(acc);
+}
+
 TableError BridgeTable::measure_error(int samples, unsigned seed) const {
   TableError e;
   std::vector<double> ef(samples, -1.0), ev(samples, -1.0), er(samples, 0.0), ed(samples, 0.0);

@@ -83,6 +83,20 @@ public:
   /// rupture. Same interpolation as at(), a quarter of its node reads and one exponential.
   double force_at(double r, double u_star, double S) const noexcept;
 
+  /// Per-pair cache of the force lookup at a fixed (r, u*) (one meniscus: its radii never
+  /// change): the (r, u*) stencils contracted over the 4 ξ nodes of the current ξ cell,
+  /// g_c = Σ_a Σ_b w_a(r)·w_b(u*)·ln F*(a, b, first + c). Refilled when ξ's stencil moves.
+  struct ForceWindow {
+    int first = -1; ///< first ξ node of the window; -1: empty
+    double ln_force[4] = {0.0, 0.0, 0.0, 0.0};
+  };
+  /// force_at(r, u*, S) for a pair whose S*_rup = rupture_separation(r, u*) is passed in:
+  /// the same stencils, but the (r, u*) part of the sum is done once per ξ cell (in `w`)
+  /// instead of at every call, so a call costs one ξ stencil, 4 products and one exponential.
+  /// Exists exactly where force_at does (same S*_rup, same test); the force agrees with
+  /// force_at to round-off (the 64-term sum is reassociated). Writes only `w`.
+  double force_at(double r, double u_star, double s_rup, double S, ForceWindow& w) const noexcept;
+
   /// Compare with the exact solver (tolerance 1e-10) at `samples` random points (fixed seed).
   TableError measure_error(int samples, unsigned seed = 12345) const;
 

@@ -1,4 +1,5 @@
 #include "engine/contact_store.hpp"
+#include "engine/parallel.hpp"
 
 namespace pendular {
 
@@ -9,6 +10,8 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
   std::vector<physics::FrictionHistory> carried(m);
   std::vector<double> carried_normal(m, 0.0); // "touching at the last evaluation" is state too
   std::vector<std::uint8_t> carried_meniscus(menisci_enabled ? m : 0, 0);
+  const bool carry_profiles = menisci_enabled && meniscus_profile.size() == first.size();
+  std::vector<bridge::MeniscusProfile> carried_profile(menisci_enabled ? m : 0);
   std::size_t k = 0; // cursor in the old (sorted) list
   for (std::size_t p = 0; p < m; ++p) {
     const std::uint64_t key = (std::uint64_t(new_first[p]) << 32) | new_second[p];
@@ -17,6 +20,7 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
       carried[p] = friction[k];
       carried_normal[p] = normal_force[k];
       if (!carried_meniscus.empty()) carried_meniscus[p] = meniscus[k];
+      if (carry_profiles) carried_profile[p] = meniscus_profile[k];
     }
   }
   first = std::move(new_first);
@@ -25,20 +29,36 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
 
   normal_force = std::move(carried_normal);
   meniscus = std::move(carried_meniscus);
-  result.assign(m, PairResult{Vec3::Zero(), Vec3::Zero(), 0.0, 0.0});
+  meniscus_profile = std::move(carried_profile);
+  contact_force_sum = 0.0;  // no force evaluated on this list yet
+  normal_stiffness.clear(); // refilled by the next step
 
-  incidence_offset.assign(particle_count + 1, 0);
-  for (std::size_t p = 0; p < m; ++p) {
-    ++incidence_offset[first[p] + 1];
-    ++incidence_offset[second[p] + 1];
+  const std::size_t blocks = (particle_count + parallel::kBlock - 1) / parallel::kBlock;
+  block_pair_offset.assign(blocks + 1, std::uint32_t(m));
+  block_pair_offset[0] = 0;
+  for (std::size_t b = 1, p = 0; b < blocks; ++b) {
+    while (p < m && first[p] < b * parallel::kBlock) ++p;
+    block_pair_offset[b] = std::uint32_t(p);
   }
-  for (std::size_t i = 0; i < particle_count; ++i) incidence_offset[i + 1] += incidence_offset[i];
-  incidence.assign(2 * m, 0);
-  std::vector<std::uint32_t> fill(incidence_offset.begin(), incidence_offset.end() - 1);
-  for (std::size_t p = 0; p < m; ++p) {
-    incidence[fill[first[p]]++] = std::uint32_t(p << 1);
-    incidence[fill[second[p]]++] = std::uint32_t((p << 1) | 1u);
+  // Cross lines numbered in pair order; per particle (as `second`) in pair order too.
+  std::vector<std::uint32_t> line(m, ~std::uint32_t(0));
+  std::uint32_t lines = 0;
+  block_cross_offset.assign(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    block_cross_offset[b] = lines;
+    for (std::size_t p = block_pair_offset[b]; p < block_pair_offset[b + 1]; ++p)
+      if (second[p] / parallel::kBlock != b) line[p] = lines++;
   }
+  block_cross_offset[blocks] = lines;
+  cross_result.assign(lines, PairResult{Vec3::Zero(), Vec3::Zero(), 0.0, 0.0});
+  cross_offset.assign(particle_count + 1, 0);
+  for (std::size_t p = 0; p < m; ++p)
+    if (line[p] != ~std::uint32_t(0)) ++cross_offset[second[p] + 1];
+  for (std::size_t i = 0; i < particle_count; ++i) cross_offset[i + 1] += cross_offset[i];
+  cross_slot.assign(cross_offset[particle_count], 0);
+  std::vector<std::uint32_t> fill(cross_offset.begin(), cross_offset.end() - 1);
+  for (std::size_t p = 0; p < m; ++p)
+    if (line[p] != ~std::uint32_t(0)) cross_slot[fill[second[p]]++] = line[p];
 }
 
 std::size_t ContactStore::touching_count() const {

@@ -4,8 +4,12 @@
 // Pairs are kept sorted by (first, second), first < second. When the neighbour list is
 // rebuilt the history of pairs present in both lists is carried over (a linear merge of
 // two sorted lists), new pairs start with empty history, vanished pairs are dropped.
-// The per-particle incidence lists (CSR) let forces be summed per particle in a fixed
-// order, which is what makes results independent of the thread count.
+// Forces are summed per particle in a fixed order, which is what makes results independent
+// of the thread count: the pair loop runs over fixed blocks of particles (the pairs whose
+// `first` lies in the block, contiguous since pairs are sorted) and adds each pair's force to
+// both spheres when both lie in the block (85% of the pairs of a Morton-ordered packing);
+// the other pairs are added to their `second` sphere afterwards from the per-particle
+// cross lists (CSR), in pair order.
 #include "engine/vec.hpp"
 #include "physics/capillary_law.hpp"
 #include "physics/elastic_coulomb.hpp"
@@ -20,6 +24,10 @@ struct ContactStore {
   std::vector<physics::FrictionHistory> friction;
   /// Capillary slot: 1 where a meniscus exists. Never allocated in a dry run.
   std::vector<std::uint8_t> meniscus;
+  /// Capillary lookup cache per pair (pure function of the pair's radii and the table, so
+  /// not part of the state: reset when the table changes, carried over rebuilds, refilled
+  /// on demand). Sized with `meniscus`; never allocated in a dry run.
+  std::vector<bridge::MeniscusProfile> meniscus_profile;
   bool menisci_enabled = false;
 
   /// What the per-particle sums need from one pair, in one 64-byte cache line.
@@ -29,24 +37,42 @@ struct ContactStore {
     double arm_first, arm_second; // m, centre to contact point; arm_first = 0: no force
   };
 
-  // Results of the last force evaluation, one entry per pair.
-  std::vector<PairResult> result;
   std::vector<double> normal_force; // N, elastic repulsive magnitude (0: not touching)
+  /// Kn per pair (eq. E), a function of the radii and E: filled by the step for the
+  /// current list and E (`stiffness_young`), cleared when the list changes.
+  std::vector<double> normal_stiffness;
+  double stiffness_young = 0.0;
+  /// Σ |force| over the touching pairs at the last force evaluation (N).
+  double contact_force_sum = 0.0;
 
-  // Incidence: for particle p, entries [offset[p], offset[p+1]) of `incidence`,
-  // each (pair index << 1) | (1 if p is `second`), in increasing pair order.
-  std::vector<std::uint32_t> incidence_offset;
-  std::vector<std::uint32_t> incidence;
+  // Pairs of particle block b (particles [b·kBlock, (b+1)·kBlock), parallel::kBlock):
+  // [block_pair_offset[b], block_pair_offset[b+1]), the pairs whose `first` is in the block.
+  std::vector<std::uint32_t> block_pair_offset;
+  // Cross-block pairs (`second` in a later block than `first`): one result line each, in
+  // pair order; block b's lines start at block_cross_offset[b]. Written by the pair loop of
+  // the last force evaluation.
+  std::vector<std::uint32_t> block_cross_offset;
+  std::vector<PairResult> cross_result;
+  // By their `second` particle p: entries [cross_offset[p], cross_offset[p+1]) of
+  // `cross_slot`, lines of cross_result in increasing pair order.
+  std::vector<std::uint32_t> cross_offset;
+  std::vector<std::uint32_t> cross_slot;
 
   std::size_t size() const { return first.size(); }
 
-  /// Installs a new sorted pair list, carrying history over; rebuilds the incidence.
+  /// Installs a new sorted pair list, carrying history over; rebuilds the block ranges and
+  /// the cross lists.
   void replace_pairs(std::vector<std::uint32_t>&& new_first,
                      std::vector<std::uint32_t>&& new_second, std::size_t particle_count);
   /// Allocates the capillary slot (all pairs without meniscus); kept over rebuilds.
   void enable_menisci() {
     if (!menisci_enabled) meniscus.assign(first.size(), 0);
     menisci_enabled = true;
+    reset_meniscus_profiles();
+  }
+  /// Drops every capillary lookup cache (the table changed, or the slot was loaded).
+  void reset_meniscus_profiles() {
+    meniscus_profile.assign(menisci_enabled ? first.size() : 0, {});
   }
   /// Number of pairs in elastic contact after the last force evaluation.
   std::size_t touching_count() const;

@@ -54,8 +54,9 @@ public:
 
   /// Sets dt from the critical step and the neighbour skin from the radii.
   void prepare();
-  /// One step: neighbour list if needed, pair forces, per-particle sums with walls,
-  /// integration (leapfrog with local damping), wall motion.
+  /// One step: neighbour list if needed, pair forces (summed per particle block), the
+  /// cross-block sums with walls and the integration (leapfrog with local damping), wall
+  /// motion.
   void step();
   /// Switches the capillary law on (or to a new suction): the neighbour search reaches to
   /// the largest rupture distance, and with `stretched` (start of a drying-branch wet
@@ -79,8 +80,7 @@ public:
 private:
   template <bool Wet> void compute_pair_forces();
   bool form_stretched_menisci_ = false;
-  void sum_forces_and_walls();
-  void integrate();
+  void sum_walls_and_integrate();
 };
 
 } // namespace pendular

@@ -1,5 +1,4 @@
 #include "io/scene.hpp"
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -7,7 +6,6 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <variant>
@@ -65,9 +63,9 @@ const std::vector<KeySpec>& key_table() {
        Type::Real,
        "m",
        "1.75e-5",
-       0,
+       1e-9,
        1,
-       true,
+       false,
        false,
        {},
        "smallest radius (uniform distribution)"},
@@ -75,20 +73,20 @@ const std::vector<KeySpec>& key_table() {
        Type::Real,
        "m",
        "3.5e-5",
-       0,
+       1e-9,
        1,
-       true,
+       false,
        false,
        {},
        "largest radius, ≥ radius_min"},
-      {"particles.density", Type::Real, "kg/m³", "2600", 0, 1e5, true, false, {}, "grain density"},
+      {"particles.density", Type::Real, "kg/m³", "2600", 1, 1e5, false, false, {}, "grain density"},
       {"material.young_modulus",
        Type::Real,
        "Pa",
        "50e6",
-       0,
+       1e3,
        1e12,
-       true,
+       false,
        false,
        {},
        "E in Kn = 2E·R1R2/(R1+R2)"},
@@ -167,12 +165,12 @@ const std::vector<KeySpec>& key_table() {
        Type::Real,
        "-",
        "0.3",
-       0,
+       0.05,
        0.35,
-       true,
+       false,
        false,
        {},
-       "solid fraction of the loose cloud"},
+       "solid fraction of the loose cloud (its placement grid grows as N/φ)"},
       {"compaction.stress",
        Type::Real,
        "Pa",
@@ -307,9 +305,9 @@ const std::vector<KeySpec>& key_table() {
        Type::Real,
        "N/m",
        "0.073",
-       0,
+       1e-3,
        1,
-       true,
+       false,
        false,
        {},
        "γ of the liquid"},
@@ -341,8 +339,10 @@ const std::vector<KeySpec>& key_table() {
        kInf,
        false,
        false,
-       {"table"},
-       "bridge model in the DEM law (tables of Young-Laplace solutions)"},
+       {"table", "exact", "toroidal"},
+       "bridge model in the DEM law: table (interpolated Young-Laplace solutions), exact "
+       "(solved at every step: verification, ~0.5 ms per meniscus-step), toroidal "
+       "(circular-profile approximation)"},
       {"capillary.table_refinement",
        Type::Real,
        "-",
@@ -450,10 +450,11 @@ std::string type_name(Type t) {
   return "?";
 }
 
+// The shortest text that reads back to the same double (0.2, not 0.20000000000000001).
 std::string format_number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::string(buf, end);
 }
 
 std::string range_text(const KeySpec& k) {
@@ -468,9 +469,13 @@ std::string range_text(const KeySpec& k) {
       k.type != Type::RealList)
     return type_name(k.type);
   if (std::isinf(k.min) && std::isinf(k.max)) return type_name(k.type);
-  s << type_name(k.type) << " in " << (k.min_open ? "(" : "[")
-    << (std::isinf(k.min) ? "-inf" : format_number(k.min)) << ", "
-    << (std::isinf(k.max) ? "inf" : format_number(k.max)) << (k.max_open ? ")" : "]");
+  // Integer bounds in full ([1, 10000000], not 1e+07): they are what the user types.
+  const auto bound = [&](double b) {
+    if (std::isinf(b)) return std::string(b < 0 ? "-inf" : "inf");
+    return k.type == Type::Integer ? std::to_string(static_cast<long long>(b)) : format_number(b);
+  };
+  s << type_name(k.type) << " in " << (k.min_open ? "(" : "[") << bound(k.min) << ", "
+    << bound(k.max) << (k.max_open ? ")" : "]");
   return s.str();
 }
 
@@ -498,7 +503,9 @@ bool parse_real(const std::string& text, double& out) {
   t.erase(std::remove(t.begin(), t.end(), '_'), t.end());
   if (t.empty()) return false;
   const char* b = t.data();
-  auto [p, ec] = std::from_chars(b + (t[0] == '+'), b + t.size(), out);
+  const bool plus = t[0] == '+';
+  if (plus && (t.size() == 1 || t[1] == '-' || t[1] == '+')) return false; // "+-5" is not a number
+  auto [p, ec] = std::from_chars(b + plus, b + t.size(), out);
   return ec == std::errc() && p == b + t.size() && std::isfinite(out);
 }
 
@@ -507,23 +514,23 @@ bool parse_integer(const std::string& text, std::int64_t& out) {
   t.erase(std::remove(t.begin(), t.end(), '_'), t.end());
   if (t.empty()) return false;
   const char* b = t.data();
-  auto [p, ec] = std::from_chars(b + (t[0] == '+'), b + t.size(), out);
+  const bool plus = t[0] == '+';
+  if (plus && (t.size() == 1 || t[1] == '-' || t[1] == '+')) return false; // "+-5" is not a number
+  auto [p, ec] = std::from_chars(b + plus, b + t.size(), out);
   return ec == std::errc() && p == b + t.size();
 }
 
-/// Splits "[a, b, c]" (or a CLI11 multi-input) into elements.
-std::vector<std::string> split_list(const std::vector<std::string>& inputs) {
+/// Splits a command-line list "[a, b, c]" (or "a, b, c") into unquoted elements.
+std::vector<std::string> split_list(const std::string& raw) {
   std::vector<std::string> out;
-  for (const std::string& raw : inputs) {
-    std::string s = trim(raw);
-    if (!s.empty() && s.front() == '[') s.erase(0, 1);
-    if (!s.empty() && s.back() == ']') s.pop_back();
-    std::stringstream ss(s);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      item = unquote(item);
-      if (!item.empty()) out.push_back(item);
-    }
+  std::string s = trim(raw);
+  if (!s.empty() && s.front() == '[') s.erase(0, 1);
+  if (!s.empty() && s.back() == ']') s.pop_back();
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item = unquote(item);
+    if (!item.empty()) out.push_back(item);
   }
   return out;
 }
@@ -534,65 +541,322 @@ bool in_range(const KeySpec& k, double v) {
   return true;
 }
 
-Value convert(const std::string& origin, const KeySpec& k, const std::vector<std::string>& inputs) {
-  std::string joined;
-  for (std::size_t i = 0; i < inputs.size(); ++i) joined += (i ? "," : "") + inputs[i];
-  if (k.type == Type::StringList || k.type == Type::Vector3 || k.type == Type::RealList) {
-    const auto items = split_list(inputs);
-    if (k.type == Type::RealList) {
-      std::vector<double> out;
-      for (const auto& it : items) {
-        double v;
-        if (!parse_real(it, v) || !in_range(k, v)) refuse(origin, k, joined, "entry '" + it + "'");
-        out.push_back(v);
-      }
-      return out;
+bool is_list(Type t) {
+  return t == Type::StringList || t == Type::Vector3 || t == Type::RealList;
+}
+
+/// Converts the elements of a value (one for a scalar key, the entries for a list key) to
+/// the key's type, or refuses naming the key, the value as written (`shown`) and the range.
+Value convert(const std::string& where, const KeySpec& k, const std::string& shown,
+              const std::vector<std::string>& items) {
+  if (k.type == Type::RealList) {
+    std::vector<double> out;
+    for (const auto& it : items) {
+      double v;
+      if (!parse_real(it, v) || !in_range(k, v)) refuse(where, k, shown, "entry '" + it + "'");
+      out.push_back(v);
     }
-    if (k.type == Type::Vector3) {
-      if (items.size() != 3) refuse(origin, k, joined, "expected 3 numbers");
-      Vec3 v;
-      for (int a = 0; a < 3; ++a)
-        if (!parse_real(items[a], v[a]) || !in_range(k, v[a])) refuse(origin, k, joined);
-      return v;
-    }
-    if (items.empty()) refuse(origin, k, joined, "empty list");
+    return out;
+  }
+  if (k.type == Type::Vector3) {
+    if (items.size() != 3) refuse(where, k, shown, "expected 3 numbers");
+    Vec3 v;
+    for (int a = 0; a < 3; ++a)
+      if (!parse_real(items[a], v[a]) || !in_range(k, v[a]))
+        refuse(where, k, shown, "entry '" + items[a] + "'");
+    return v;
+  }
+  if (k.type == Type::StringList) {
+    if (items.empty()) refuse(where, k, shown, "empty list");
     for (const auto& it : items)
       if (!k.choices.empty() &&
           std::find(k.choices.begin(), k.choices.end(), it) == k.choices.end())
-        refuse(origin, k, joined, "unknown entry '" + it + "'");
+        refuse(where, k, shown, "unknown entry '" + it + "'");
     return items;
   }
-  if (inputs.size() != 1)
-    refuse(origin, k, joined, "expected a single value: is the key given twice, or as a list?");
-  const std::string text = trim(inputs[0]);
+  if (items.size() != 1) refuse(where, k, shown, "expected a single value");
+  const std::string& text = items[0];
   switch (k.type) {
   case Type::Integer: {
     std::int64_t v;
-    if (!parse_integer(text, v) || !in_range(k, double(v))) refuse(origin, k, text);
+    if (!parse_integer(text, v) || !in_range(k, double(v))) refuse(where, k, shown);
     return v;
   }
   case Type::Real: {
     double v;
-    if (!parse_real(text, v) || !in_range(k, v)) refuse(origin, k, text);
+    if (!parse_real(text, v) || !in_range(k, v)) refuse(where, k, shown);
     return v;
   }
-  case Type::Boolean: {
-    const std::string t = unquote(text);
-    if (t == "true") return true;
-    if (t == "false") return false;
-    refuse(origin, k, text);
-  }
-  case Type::String: {
-    const std::string t = unquote(text);
-    if (t.empty()) refuse(origin, k, text, "empty");
-    if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), t) == k.choices.end())
-      refuse(origin, k, t);
-    return t;
-  }
+  case Type::Boolean:
+    if (text == "true") return true;
+    if (text == "false") return false;
+    refuse(where, k, shown);
+  case Type::String:
+    if (text.empty()) refuse(where, k, shown, "empty");
+    if (!k.choices.empty() &&
+        std::find(k.choices.begin(), k.choices.end(), text) == k.choices.end())
+      refuse(where, k, shown);
+    return text;
   default:
     break;
   }
-  refuse(origin, k, text);
+  refuse(where, k, shown);
+}
+
+// ---- The scene file reader: the subset of TOML a scene uses, strictly. ----
+// Comments, [section] headers, bare (and dotted) keys, and values that are a basic
+// ("...") or literal ('...') string, a bare literal (number, true/false: judged by the
+// key's type), or an array of those, which may span lines. Anything else (a line that is
+// not `key = value`, an unterminated string or array, nested arrays, inline tables,
+// arrays of tables, a table given twice) is refused naming the file and the line.
+
+/// A value as written: a bare literal, a string, or an array of those.
+struct RawValue {
+  enum Kind { Bare, Quoted, Array } kind = Bare;
+  std::string text;            // Bare: the literal; Quoted: the string's contents
+  std::vector<RawValue> items; // Array: the elements
+  std::string source;          // as written, for messages
+};
+
+struct RawItem {
+  std::string name; // section.key
+  RawValue value;
+  int line;
+};
+
+class TomlReader {
+public:
+  TomlReader(const std::string& text, const std::string& origin) : t_(text), origin_(origin) {
+    if (t_.compare(0, 3, "\xEF\xBB\xBF") == 0) i_ = 3; // UTF-8 byte order mark
+  }
+
+  std::vector<RawItem> read(std::set<std::string>& sections) {
+    std::vector<RawItem> items;
+    std::map<std::string, int> section_line;
+    std::string section;
+    while (true) {
+      skip_blank();
+      if (at_end()) break;
+      const char c = t_[i_];
+      if (c == '\n' || c == '\r') {
+        end_of_line("");
+        continue;
+      }
+      if (c == '#') {
+        skip_comment();
+        continue;
+      }
+      if (c == '[') {
+        const int line = line_;
+        ++i_;
+        if (!at_end() && t_[i_] == '[')
+          fail("arrays of tables ([[...]]) are not scene syntax: expected [section]");
+        const std::size_t close = t_.find_first_of("]\n", i_);
+        if (close == std::string::npos || t_[close] != ']')
+          fail("section header without a closing ']'");
+        section = strip(t_.substr(i_, close - i_));
+        if (section.empty() || !bare_key(section))
+          fail("section name '" + section + "' is not a bare name (letters, digits, _ - .)");
+        i_ = close + 1;
+        end_of_line("after the section header [" + section + "]");
+        const auto [it, fresh] = section_line.emplace(section, line);
+        if (!fresh)
+          fail_at(line, "section [" + section + "] appears twice (first on line " +
+                            std::to_string(it->second) + "); each section may appear once");
+        sections.insert(section);
+        continue;
+      }
+      // key = value
+      const int line = line_;
+      const std::size_t key_end = t_.find_first_of(" \t=#\r\n", i_);
+      const std::string key =
+          t_.substr(i_, key_end == std::string::npos ? std::string::npos : key_end - i_);
+      if (key.empty() || !bare_key(key))
+        fail("expected 'key = value' or '[section]', found '" + rest_of_line() + "'");
+      i_ += key.size();
+      skip_blank();
+      if (at_end() || t_[i_] != '=')
+        fail("expected '=' after key '" + key + "', found '" + rest_of_line() + "'");
+      ++i_;
+      skip_blank();
+      const std::string name = section.empty() ? key : section + "." + key;
+      if (at_end() || t_[i_] == '\n' || t_[i_] == '\r' || t_[i_] == '#')
+        fail("key '" + name + "' has no value");
+      const std::size_t start = i_;
+      RawValue v = value(name, true);
+      v.source = strip(t_.substr(start, i_ - start));
+      end_of_line("after the value of key '" + name + "'");
+      items.push_back({name, std::move(v), line});
+    }
+    return items;
+  }
+
+private:
+  const std::string& t_;
+  std::string origin_;
+  std::size_t i_ = 0;
+  int line_ = 1;
+
+  bool at_end() const { return i_ >= t_.size(); }
+  [[noreturn]] void fail(const std::string& what) const { fail_at(line_, what); }
+  [[noreturn]] void fail_at(int line, const std::string& what) const {
+    throw SceneError(origin_ + ":" + std::to_string(line) + ": " + what);
+  }
+  static std::string strip(const std::string& s) { return trim(s); }
+  static bool bare_key(const std::string& k) {
+    if (k.front() == '.' || k.back() == '.' || k.find("..") != std::string::npos) return false;
+    return std::all_of(k.begin(), k.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+  }
+  std::string rest_of_line() const {
+    const std::size_t e = t_.find('\n', i_);
+    std::string r = strip(t_.substr(i_, e == std::string::npos ? std::string::npos : e - i_));
+    return r.size() > 80 ? r.substr(0, 80) + "..." : r;
+  }
+  void skip_blank() {
+    while (!at_end() && (t_[i_] == ' ' || t_[i_] == '\t')) ++i_;
+  }
+  void skip_comment() {
+    while (!at_end() && t_[i_] != '\n') ++i_;
+  }
+  /// Only blanks and a comment may follow; consumes the line end.
+  void end_of_line(const std::string& where) {
+    skip_blank();
+    if (!at_end() && t_[i_] == '#') skip_comment();
+    if (!at_end() && t_[i_] == '\r') ++i_;
+    if (at_end()) return;
+    if (t_[i_] != '\n') fail("unexpected '" + rest_of_line() + "' " + where);
+    ++i_;
+    ++line_;
+  }
+  /// Blanks, line ends and comments (inside an array).
+  void skip_space_in_array() {
+    while (!at_end()) {
+      const char c = t_[i_];
+      if (c == ' ' || c == '\t' || c == '\r') {
+        ++i_;
+      } else if (c == '\n') {
+        ++i_;
+        ++line_;
+      } else if (c == '#') {
+        skip_comment();
+      } else {
+        break;
+      }
+    }
+  }
+  RawValue value(const std::string& name, bool top) {
+    RawValue v;
+    const char c = t_[i_];
+    if (c == '"' || c == '\'') {
+      v.kind = RawValue::Quoted;
+      ++i_;
+      while (true) {
+        if (at_end() || t_[i_] == '\n' || t_[i_] == '\r')
+          fail("key '" + name + "': unterminated string");
+        const char ch = t_[i_++];
+        if (ch == c) break;
+        if (ch == '\\' && c == '"') {
+          if (at_end()) fail("key '" + name + "': unterminated string");
+          const char e = t_[i_++];
+          switch (e) {
+          case '"':
+          case '\\':
+            v.text += e;
+            break;
+          case 'n':
+            v.text += '\n';
+            break;
+          case 't':
+            v.text += '\t';
+            break;
+          default:
+            fail("key '" + name + "': unknown escape '\\" + std::string(1, e) + "' in a string");
+          }
+          continue;
+        }
+        v.text += ch;
+      }
+      return v;
+    }
+    if (c == '[') {
+      if (!top) fail("key '" + name + "': nested arrays are not scene values");
+      const int opened = line_;
+      v.kind = RawValue::Array;
+      ++i_;
+      while (true) {
+        skip_space_in_array();
+        if (at_end())
+          fail_at(opened,
+                  "key '" + name + "': array not closed (no ']' before the end of the file)");
+        if (t_[i_] == ']') {
+          ++i_;
+          break;
+        }
+        const std::size_t start = i_;
+        RawValue e = value(name, false);
+        e.source = strip(t_.substr(start, i_ - start));
+        v.items.push_back(std::move(e));
+        skip_space_in_array();
+        if (at_end())
+          fail_at(opened,
+                  "key '" + name + "': array not closed (no ']' before the end of the file)");
+        if (t_[i_] == ',') {
+          ++i_;
+          continue;
+        }
+        if (t_[i_] != ']')
+          fail("key '" + name + "': expected ',' or ']' in the array, found '" + rest_of_line() +
+               "'");
+      }
+      return v;
+    }
+    if (c == '{') fail("key '" + name + "': inline tables are not scene values");
+    // A bare literal: up to a comment or the line end (inside an array: also , and ]).
+    const char* stops = top ? "#\r\n" : "#,]\r\n \t";
+    const std::size_t end = t_.find_first_of(stops, i_);
+    v.kind = RawValue::Bare;
+    v.text = strip(t_.substr(i_, end == std::string::npos ? std::string::npos : end - i_));
+    if (v.text.empty()) fail("key '" + name + "': empty array entry");
+    i_ = end == std::string::npos ? t_.size() : end;
+    if (top) // trailing blanks belong to the line end
+      while (i_ > 0 && (t_[i_ - 1] == ' ' || t_[i_ - 1] == '\t')) --i_;
+    return v;
+  }
+};
+
+/// A value from the scene file: its kind must fit the key's type (a quoted "5" is a
+/// string, not a number; a list is not a scalar), then it is converted like any other.
+Value convert_raw(const std::string& where, const KeySpec& k, const RawValue& v) {
+  const std::string& shown = v.source;
+  if (is_list(k.type)) {
+    if (v.kind != RawValue::Array) refuse(where, k, shown, "expected a list [...]");
+    std::vector<std::string> items;
+    const bool strings = k.type == Type::StringList;
+    for (const RawValue& e : v.items) {
+      if (strings && e.kind != RawValue::Quoted)
+        refuse(where, k, shown, "entry '" + e.source + "' is not a quoted name");
+      if (!strings && e.kind != RawValue::Bare)
+        refuse(where, k, shown, "entry '" + e.source + "' is not a number");
+      items.push_back(e.text);
+    }
+    return convert(where, k, shown, items);
+  }
+  if (v.kind == RawValue::Array) refuse(where, k, shown, "a list, expected a single value");
+  if (k.type == Type::String && v.kind != RawValue::Quoted)
+    refuse(where, k, shown, "expected a quoted string");
+  if (k.type != Type::String && v.kind == RawValue::Quoted)
+    refuse(where, k, shown, "a quoted string, expected " + type_name(k.type));
+  return convert(where, k, shown, {v.text});
+}
+
+/// A value from the command line (--set): the shell has already taken the quotes off, so
+/// strings and list entries may be bare.
+Value convert_override(const KeySpec& k, const std::string& value) {
+  const std::string shown = trim(value);
+  if (is_list(k.type)) return convert("--set", k, shown, split_list(shown));
+  return convert("--set", k, shown, {k.type == Type::String ? unquote(shown) : shown});
 }
 
 const KeySpec* find_key(const std::string& name) {
@@ -601,12 +865,29 @@ const KeySpec* find_key(const std::string& name) {
   return nullptr;
 }
 
-[[noreturn]] void unknown_key(const std::string& origin, const std::string& name,
+[[noreturn]] void unknown_key(const std::string& where, const std::string& name,
                               const std::string& value) {
   std::string known;
   for (const KeySpec& k : key_table()) known += std::string(known.empty() ? "" : ", ") + k.name;
-  throw SceneError(origin + ": unknown key '" + name + "' (value '" + value +
+  throw SceneError(where + ": unknown key '" + name + "' (value '" + value +
                    "'): allowed keys: " + known);
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    if (c == '\t') {
+      out += "\\t";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
 }
 
 std::string to_toml(const KeySpec& k, const Value& v) {
@@ -618,11 +899,11 @@ std::string to_toml(const KeySpec& k, const Value& v) {
   case Type::Boolean:
     return std::get<bool>(v) ? "true" : "false";
   case Type::String:
-    return "\"" + std::get<std::string>(v) + "\"";
+    return quoted(std::get<std::string>(v));
   case Type::StringList: {
     std::string s = "[";
     const auto& l = std::get<std::vector<std::string>>(v);
-    for (std::size_t i = 0; i < l.size(); ++i) s += (i ? ", \"" : "\"") + l[i] + "\"";
+    for (std::size_t i = 0; i < l.size(); ++i) s += (i ? ", " : "") + quoted(l[i]);
     return s + "]";
   }
   case Type::Vector3: {
@@ -644,61 +925,49 @@ std::string to_toml(const KeySpec& k, const Value& v) {
 
 Scene parse_scene(const std::string& toml_text, const std::string& origin,
                   const std::vector<std::string>& overrides) {
-  // TOML forbids a table twice; CLI11's reader would merge them silently.
-  std::set<std::string> seen;
-  {
-    std::istringstream lines(toml_text);
-    std::string line;
-    const std::regex header(R"(^\s*\[\s*([^\]\s]+)\s*\]\s*(#.*)?$)");
-    std::smatch m;
-    while (std::getline(lines, line))
-      if (std::regex_match(line, m, header) && !seen.insert(m[1]).second)
-        throw SceneError(origin + ": section [" + std::string(m[1]) +
-                         "] appears twice; each section may appear once");
-  }
+  std::set<std::string> seen; // sections present
+  const std::vector<RawItem> items = TomlReader(toml_text, origin).read(seen);
   std::map<std::string, Value> values;
+  std::map<std::string, std::string> where; // key -> "FILE:LINE" or "--set", for messages
   std::set<std::string> given;
-  std::istringstream in(toml_text);
-  std::vector<CLI::ConfigItem> items;
-  try {
-    items = CLI::ConfigTOML().from_config(in);
-  } catch (const std::exception& e) {
-    throw SceneError(origin + ": not a valid scene file: " + e.what());
-  }
-  for (const CLI::ConfigItem& item : items) {
-    if (item.name == "++" || item.name == "--") continue; // CLI11 section markers
-    std::string name;
-    for (const auto& p : item.parents) name += p + ".";
-    name += item.name;
-    std::string joined;
-    for (const auto& s : item.inputs) joined += s;
-    const KeySpec* k = find_key(name);
-    if (!k) unknown_key(origin, name, joined);
-    if (values.count(name))
-      throw SceneError(origin + ": key '" + name + "' is given twice; give each key once");
-    values[name] = convert(origin, *k, item.inputs);
-    given.insert(name);
+  for (const RawItem& item : items) {
+    const std::string at = origin + ":" + std::to_string(item.line);
+    const KeySpec* k = find_key(item.name);
+    if (!k) unknown_key(at, item.name, item.value.source);
+    if (values.count(item.name))
+      throw SceneError(at + ": key '" + item.name + "' is given twice (first at " +
+                       where.at(item.name) + "); give each key once");
+    values[item.name] = convert_raw(at, *k, item.value);
+    where[item.name] = at;
+    given.insert(item.name);
   }
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
-    if (eq == std::string::npos || eq == 0)
+    if (eq == std::string::npos || eq == 0 || trim(o.substr(0, eq)).empty())
       throw SceneError("--set '" + o + "': expected section.key=value");
     const std::string name = trim(o.substr(0, eq));
     const std::string value = o.substr(eq + 1);
     const KeySpec* k = find_key(name);
     if (!k) unknown_key("--set", name, value);
-    values[name] = convert("--set", *k, {value});
+    values[name] = convert_override(*k, value);
+    where[name] = "--set";
     given.insert(name);
   }
   // Defaults, then those that follow another key.
   for (const KeySpec& k : key_table())
     if (!values.count(k.name) && k.default_value[0] != '=') {
-      std::istringstream d(std::string("x = ") + k.default_value);
-      values[k.name] =
-          convert("built-in default", k, CLI::ConfigTOML().from_config(d).at(0).inputs);
+      std::set<std::string> none;
+      const auto d =
+          TomlReader(std::string("x = ") + k.default_value, "built-in default").read(none);
+      values[k.name] = convert_raw("built-in default", k, d.at(0).value);
     }
   for (const KeySpec& k : key_table())
     if (!values.count(k.name)) values[k.name] = values.at(k.default_value + 1);
+  // Where a key came from, for a message about it: FILE:LINE, --set, or the file.
+  const auto at = [&](const std::string& name) {
+    const auto it = where.find(name);
+    return it == where.end() ? origin : it->second;
+  };
 
   Scene s;
   auto real = [&](const char* n) { return std::get<double>(values.at(n)); };
@@ -738,12 +1007,12 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
         to_toml(*find_key("capillary.path_log"), values.at("capillary.path_log"));
     if (log_range.size() != 3 || log_range[2] < 2 || log_range[2] != std::floor(log_range[2]) ||
         log_range[2] > 1000)
-      throw SceneError(origin + ": key 'capillary.path_log' = '" + shown +
+      throw SceneError(at("capillary.path_log") + ": key 'capillary.path_log' = '" + shown +
                        "' is invalid: allowed: [start, end, levels] with start, end > 0 Pa and "
                        "levels an integer in [2, 1000]");
     if (!s.capillary.path.empty())
       throw SceneError(
-          origin +
+          at("capillary.path_log") +
           ": keys 'capillary.path' and 'capillary.path_log' are both given: allowed: one of them");
     const int levels = int(log_range[2]);
     for (int i = 0; i < levels; ++i)
@@ -755,27 +1024,28 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
       std::find(s.stages.begin(), s.stages.end(), "suction_path") != s.stages.end();
   if ((wants_wet || wants_path) && !s.capillary.enabled)
     throw SceneError(
-        origin +
+        at("stages") +
         ": key 'stages' asks for a wet stage but the scene has no [capillary] section: allowed: "
         "add [capillary] with at least 'suction'");
   if (wants_wet && !given.count("capillary.suction"))
-    throw SceneError(origin + ": key 'capillary.suction' is missing: allowed: the 'wet' stage "
-                              "needs a suction in [0, 1e9] Pa");
+    throw SceneError(at("stages") + ": key 'capillary.suction' is missing: allowed: the 'wet' "
+                                    "stage needs a suction in [0, 1e9] Pa");
   if (wants_path && s.capillary.path.empty())
     throw SceneError(
-        origin +
+        at("stages") +
         ": key 'capillary.path' is empty: allowed: the 'suction_path' stage needs capillary.path "
         "(a list of suctions, Pa) or capillary.path_log");
 
   if (s.particles.radius_max < s.particles.radius_min)
-    throw SceneError(origin + ": key 'particles.radius_max' = '" +
+    throw SceneError(at("particles.radius_max") + ": key 'particles.radius_max' = '" +
                      format_number(s.particles.radius_max) +
                      "' is invalid: allowed: a number ≥ particles.radius_min (" +
                      format_number(s.particles.radius_min) + ")");
   if (s.particles.radius_max > 10.0 * s.particles.radius_min * 1.0000001)
-    throw SceneError(origin + ": key 'particles.radius_max' = '" +
+    throw SceneError(at("particles.radius_max") + ": key 'particles.radius_max' = '" +
                      format_number(s.particles.radius_max) +
-                     "' is invalid: allowed: at most 10 × particles.radius_min (size ratio ≤ 10)");
+                     "' is invalid: allowed: at most 10 × particles.radius_min (" +
+                     format_number(s.particles.radius_min) + "; size ratio ≤ 10)");
 
   // The effective scene, every key explicit, in table order.
   std::ostringstream text;

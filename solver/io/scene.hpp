@@ -1,7 +1,8 @@
 #pragma once
 // A scene: everything a run needs, validated before any work starts. Parsed from a TOML
-// file (CLI11's config reader) plus command-line overrides "section.key=value".
-// Every key is declared once in scene_keys.cpp with its type, units, range and default;
+// file (the subset a scene uses, read strictly: errors name the file and line) plus
+// command-line overrides "section.key=value".
+// Every key is declared once in scene.cpp (key_table) with its type, units, range and default;
 // docs/scenes.md is generated from that table (`pendular-solve keys --markdown`).
 #include "engine/vec.hpp"
 #include <cstdint>

@@ -11,6 +11,10 @@ build_capillary_table(const Simulation& sim, const physics::CapillaryParams& p, 
       std::minmax_element(sim.particles.radius.begin(), sim.particles.radius.end());
   bridge::CapillaryConditions c{p.suction, p.surface_tension,
                                 p.contact_angle_deg * std::numbers::pi / 180.0};
+  // exact / toroidal: no table, every lookup solves the bridge (verification, accuracy).
+  if (p.model != bridge::BridgeModel::table)
+    return std::make_shared<const bridge::CapillaryTable>(
+        bridge::CapillaryTable::solved(c, *lo, *hi, p.model));
   bridge::CapillaryResolution res;
   // capillary.table_refinement scales the node density on every axis.
   res.max_ln_r_spacing /= refinement;

@@ -25,6 +25,7 @@ struct CapillaryParams {
   double contact_angle_deg = 0.0; // θ
   HydraulicBranch branch = HydraulicBranch::wetting;
   bool detect_fusion = false;
+  bridge::BridgeModel model = bridge::BridgeModel::table; // capillary.model
 };
 
 /// Per-pair meniscus history: whether the bridge exists (the rest follows from geometry).
@@ -37,6 +38,18 @@ inline double meniscus_force(const bridge::CapillaryTable& table, double ri, dou
                              bool may_form_stretched, MeniscusFlag& exists) {
   if (!exists && !(un <= 0.0 || may_form_stretched)) return 0.0; // U_creation = 0
   const double f = table.force(ri, rj, un);                      // negative beyond U_rupture
+  exists = f >= 0.0;
+  return exists ? f : 0.0;
+}
+
+/// The same step of the life cycle with the pair's lookup cache (the DEM step's form): the
+/// (r, u*) part of the table lookup is done once per pair, not at every step
+/// (bridge::MeniscusProfile). Reads the table; writes `exists` and `profile`.
+inline double meniscus_force(const bridge::CapillaryTable& table, double ri, double rj, double un,
+                             bool may_form_stretched, MeniscusFlag& exists,
+                             bridge::MeniscusProfile& profile) {
+  if (!exists && !(un <= 0.0 || may_form_stretched)) return 0.0; // U_creation = 0
+  const double f = table.force(ri, rj, un, profile);             // negative beyond U_rupture
   exists = f >= 0.0;
   return exists ? f : 0.0;
 }

@@ -60,12 +60,13 @@ struct ContactForce {
   double slip_dissipation; // J dissipated by Coulomb slip during this step
 };
 
-/// Evaluates the law for an overlapping pair (Un ≤ 0) over one step of length dt.
-/// Reads: geometry, params; writes: history (shear force). Pure otherwise.
-inline ContactForce elastic_coulomb_force(const PairGeometry& g, double young,
-                                          double stiffness_ratio, double friction_coefficient,
-                                          double dt, FrictionHistory& history) {
-  const double kn = normal_stiffness(young, g.radius_i, g.radius_j);
+/// Evaluates the law for an overlapping pair (Un ≤ 0) over one step of length dt, with the
+/// pair's normal stiffness kn = normal_stiffness(E, Ri, Rj) given (the DEM step keeps it per
+/// pair, computed once per neighbour list). Reads: geometry, params; writes: history (shear
+/// force). Pure otherwise.
+inline ContactForce elastic_coulomb_force_kn(const PairGeometry& g, double kn,
+                                             double stiffness_ratio, double friction_coefficient,
+                                             double dt, FrictionHistory& history) {
   const double kt = stiffness_ratio * kn;
   const double fn = -kn * g.separation; // eq. Kn, repulsive magnitude
 
@@ -90,6 +91,14 @@ inline ContactForce elastic_coulomb_force(const PairGeometry& g, double young,
   }
   history.shear_force = ft;
   return {fn * g.normal + ft, fn, dissipation};
+}
+
+/// The same with Kn from the radii (eq. E).
+inline ContactForce elastic_coulomb_force(const PairGeometry& g, double young,
+                                          double stiffness_ratio, double friction_coefficient,
+                                          double dt, FrictionHistory& history) {
+  return elastic_coulomb_force_kn(g, normal_stiffness(young, g.radius_i, g.radius_j),
+                                  stiffness_ratio, friction_coefficient, dt, history);
 }
 
 } // namespace pendular::physics

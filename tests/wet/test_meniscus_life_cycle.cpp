@@ -4,7 +4,9 @@
 // drying and wetting branches start differently.
 #include "bridge/exact_solver.hpp"
 #include "loading/wetting.hpp"
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <numbers>
 
@@ -102,8 +104,8 @@ TEST(MeniscusLifeCycle, DryingStartFormsStretchedBridgesWettingDoesNot) {
 }
 
 TEST(MeniscusLifeCycle, StepLookupIsTheTableForceExactly) {
-  // The DEM step uses the force-only lookup; series and snapshots recompute volumes and
-  // forces with the full lookup. Both must give the same force bit for bit, and agree on
+  // The force-only lookup (what the per-meniscus profile reproduces, next test) and the
+  // full lookup of series and snapshots must give the same force bit for bit, and agree on
   // where the bridge exists, or Sr/Km/<Fcap> would describe another state than the step's.
   physics::CapillaryParams p;
   p.suction = suction;
@@ -126,4 +128,61 @@ TEST(MeniscusLifeCycle, StepLookupIsTheTableForceExactly) {
   }
   EXPECT_GT(checked, 500);
   EXPECT_GT(beyond, 500);
+}
+
+TEST(MeniscusLifeCycle, PerMeniscusProfileAgreesWithTheFullLookup) {
+  // The step looks the force up through the pair's profile (bridge::MeniscusProfile): the
+  // (r, u*) stencils contracted once per ξ cell. Where the bridge exists must agree exactly
+  // (same S*_rup, same test), and the force to round-off: the profile only reassociates the
+  // 64-term sum Σ w_r·w_u·w_ξ·ln F* (|terms| < ~10), an error of order 64·ε·10 ≈ 1e-13 in
+  // ln F*, so 1e-12 relative in F — seven orders below the table's own interpolation error
+  // (|ΔF|/F ≈ 1e-5, docs/accuracy.md), i.e. the two are the same law.
+  constexpr double tol = 1e-12;
+  physics::CapillaryParams p;
+  p.suction = suction;
+  Pair pair(0.0);
+  const auto table = loading::build_capillary_table(pair.sim, p, 1.0);
+  int checked = 0, beyond = 0;
+  double worst = 0.0;              // largest relative difference seen, reported as a test property
+  for (int k = 0; k < 2000; ++k) { // fresh profile per call
+    const double ra = R1 + (R2 - R1) * ((k * 7919) % 1000) / 999.0;
+    const double rb = R1 + (R2 - R1) * ((k * 104729) % 1000) / 999.0;
+    const double un = (((k * 31337) % 2001) / 1000.0 - 0.2) * table->rupture_separation(ra, rb);
+    bridge::MeniscusProfile prof;
+    const double f = table->force(ra, rb, un), fp = table->force(ra, rb, un, prof);
+    ASSERT_EQ(f >= 0.0, fp >= 0.0) << ra << " " << rb << " " << un;
+    if (f >= 0.0) {
+      EXPECT_NEAR(fp / f, 1.0, tol) << ra << " " << rb << " " << un;
+      worst = std::max(worst, std::fabs(fp / f - 1.0));
+      ++checked;
+    } else {
+      EXPECT_EQ(fp, -1.0);
+      ++beyond;
+    }
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_GT(beyond, 500);
+  // One profile reused along a path that crosses every ξ cell, both ways, past rupture and
+  // back into contact: the window follows ξ.
+  const double ra = 0.8 * R2, rb = R2 * 0.97;
+  const double s_rup = table->rupture_separation(ra, rb);
+  bridge::MeniscusProfile prof;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int k = 0; k <= 400; ++k) {
+      const double t = (pass == 0 ? k : 400 - k) / 400.0;
+      const double un = (1.05 * t - 0.02) * s_rup;
+      const double f = table->force(ra, rb, un), fp = table->force(ra, rb, un, prof);
+      ASSERT_EQ(f >= 0.0, fp >= 0.0) << un;
+      if (f >= 0.0) {
+        EXPECT_NEAR(fp / f, 1.0, tol) << un / s_rup;
+        worst = std::max(worst, std::fabs(fp / f - 1.0));
+      }
+    }
+  char worst_text[32];
+  std::snprintf(worst_text, sizeof worst_text, "%.3g", worst);
+  RecordProperty("max_relative_difference", worst_text);
+  // A pair outside the table's radius range falls back to the exact solver in both forms.
+  bridge::MeniscusProfile out;
+  EXPECT_EQ(table->force(R1, 1.5 * R2, 0.1 * s_rup), table->force(R1, 1.5 * R2, 0.1 * s_rup, out));
+  EXPECT_LT(out.s_rup, 0.0); // marked as answered by the exact solver
 }

@@ -1,0 +1,50 @@
+#include "postproc/swcc.hpp"
+#include "postproc/errors.hpp"
+#include "postproc/scene_text.hpp"
+#include "runfile/run_reader.hpp"
+
+namespace pendular::post {
+
+const std::vector<std::string>& swcc_columns() {
+  static const std::vector<std::string> c{
+      "run",           "branch",  "level",   "suction_Pa",
+      "Sr_percent",    "Km",      "menisci", "mean_capillary_force_N",
+      "fused_menisci", "porosity"};
+  return c;
+}
+
+std::vector<Record> swcc_rows(const std::string& run_path) {
+  const runfile::RunReader run(run_path);
+  const SceneText scene(h5::read_attr_string(run.root(), "scene"),
+                        "'" + run_path + "' attribute 'scene'");
+  if (!scene.has_section("capillary"))
+    throw InputError("'" + run_path +
+                     "' is a dry run (no [capillary] section): a suction path "
+                     "needs a wet run");
+  if (!h5::exists(run.file(), "/suction_path"))
+    throw InputError("'" + run_path +
+                     "' has no /suction_path group: allowed: runs with a "
+                     "suction_path stage");
+  const h5::Handle path = h5::group(run.file(), "/suction_path", false);
+  const auto column = [&](const char* name) { return h5::read_doubles(path.get(), name); };
+  const auto suction = column("suction"), sr = column("saturation"),
+             km = column("menisci_per_particle"), nm = column("menisci"),
+             force = column("mean_capillary_force"), fused = column("fused_menisci"),
+             porosity = column("porosity");
+  const std::string branch = scene.string("capillary.branch");
+  std::vector<Record> rows;
+  for (std::size_t i = 0; i < suction.size(); ++i)
+    rows.push_back({{"run", run_path},
+                    {"branch", branch},
+                    {"level", i},
+                    {"suction_Pa", suction[i]},
+                    {"Sr_percent", sr[i]},
+                    {"Km", km[i]},
+                    {"menisci", nm[i]},
+                    {"mean_capillary_force_N", force[i]},
+                    {"fused_menisci", fused[i]},
+                    {"porosity", porosity[i]}});
+  return rows;
+}
+
+} // namespace pendular::post

@@ -1,0 +1,34 @@
+#pragma once
+// The initial-state rule (issue 8, docs/physics.md "Initial overlaps"): a state the run
+// starts from (--from STATE) is checked before any work. Every particle must have a
+// finite position and velocity and a positive finite radius and mass, and no sphere may
+// overlap another sphere or a wall by more than kMaxInitialOverlap of the smaller radius
+// (of the sphere's radius at a wall). Smaller overlaps are accepted: the elastic law is
+// linear, so the damped dynamics pushes them apart with a bounded energy, ½·Kn·δ² per pair,
+// which only decreases afterwards. Generated clouds never overlap (generation.hpp).
+#include "engine/particles.hpp"
+#include "engine/wall_box.hpp"
+#include <cstddef>
+#include <string>
+
+namespace pendular::loading {
+
+/// Largest accepted overlap, as a fraction of the smaller radius of the pair.
+inline constexpr double kMaxInitialOverlap = 0.10;
+
+struct LargestOverlap {
+  double relative = 0.0; // overlap / smaller radius (0: nothing touches)
+  double depth = 0.0;    // m, Ri + Rj − |xj − xi| (or R − distance to the wall)
+  std::size_t i = 0, j = 0;
+  int wall = -1; // −1: a pair (i, j); else the wall of sphere i: 0..2 lower x,y,z, 3..5 upper
+};
+
+/// The largest overlap in the state (pairs through the neighbour grid, O(N)). Requires
+/// finite positions and radii (see check_initial_state).
+LargestOverlap largest_overlap(const Particles& particles, const WallBox& walls);
+
+/// Empty if the state obeys the rule, else what is wrong: the particle (pair or wall),
+/// the quantity or the overlap, and what is allowed.
+std::string check_initial_state(const Particles& particles, const WallBox& walls);
+
+} // namespace pendular::loading
