@@ -43,7 +43,8 @@ ChartSpec table_chart(const std::vector<Table>& tables, const TableChartOptions&
       for (const auto& g : order) {
         ChartSeries s;
         std::string label = table_label;
-        for (const std::string& part : {o.ys.size() > 1 ? y : std::string(), g})
+        // Several columns: each series is named by its quantity (with its unit).
+        for (const std::string& part : {o.ys.size() > 1 ? quantity_for(y).label : std::string(), g})
           if (!part.empty()) label += (label.empty() ? "" : ", ") + part;
         s.label = label;
         s.style = o.style;

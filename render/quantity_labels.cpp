@@ -42,6 +42,14 @@ const std::map<std::string, std::string>& descriptions() {
       {"mean_Fcap", "mean capillary force <Fcap>"},
       {"fused_menisci", "fused menisci"},
       {"c", "apparent cohesion c"},
+      {"c_fixed_phi", "apparent cohesion c, Φ fixed to the dry value"},
+      {"c_fixed_phi_ratio", "cohesion ratio drying / wetting"},
+      {"Km_peak_ratio", "Km-at-peak ratio drying / wetting"},
+      {"Km_start", "menisci per particle at the start Km"},
+      {"mean_Fcap_peak", "mean capillary force at peak <Fcap>"},
+      {"Sr_start", "degree of saturation at the start Sr"},
+      {"Sr_peak", "degree of saturation at peak Sr"},
+      {"q_residual", "residual deviator stress q"},
       {"phi", "friction angle φ"},
   };
   return d;

@@ -80,6 +80,11 @@ TEST(QuantityLabels, UnitsAndScales) {
   EXPECT_EQ(quantity_for("Sr_percent").label, "degree of saturation Sr (%)");
   EXPECT_DOUBLE_EQ(quantity_for("Sr_percent").scale, 1);
   EXPECT_EQ(quantity_for("c_Pa").label, "apparent cohesion c (kPa)");
+  // pendular-post campaign's columns (docs/post-processing.md)
+  EXPECT_EQ(quantity_for("c_fixed_phi_Pa").label,
+            "apparent cohesion c, Φ fixed to the dry value (kPa)");
+  EXPECT_EQ(quantity_for("mean_Fcap_peak_N").label, "mean capillary force at peak <Fcap> (µN)");
+  EXPECT_EQ(quantity_for("Km_peak_ratio").label, "Km-at-peak ratio drying / wetting (–)");
   EXPECT_EQ(quantity_for("Fcap_N").label, "mean capillary force <Fcap> (µN)");
   EXPECT_DOUBLE_EQ(quantity_for("Fcap_N").scale, 1e6);
   EXPECT_EQ(quantity_for("menisci_per_particle").label, "menisci per particle Km (–)");
