@@ -16,7 +16,7 @@ struct TableArgs {
   TableChartOptions chart;
   std::string group;
   bool points = false, lines = false;
-  std::string title;
+  std::string title, y_label;
   FigureOutput output;
 };
 
@@ -29,6 +29,7 @@ void run(TableArgs a) {
   if (a.lines) a.chart.style = ChartSeries::Style::Line;
   ChartSpec spec = table_chart(tables, a.chart);
   spec.title = a.title;
+  if (!a.y_label.empty()) spec.y_label = a.y_label;
   HeadlessWindow window(a.output.width, a.output.height);
   write_png_atomically(draw_chart(window, spec), a.output.out);
 }
@@ -53,6 +54,8 @@ void add_table_command(CLI::App& app, Action& action) {
   p->excludes(l);
   cmd->add_flag("--xlog", args->chart.x_log, "logarithmic x axis (e.g. suction)");
   cmd->add_option("--title", args->title, "figure title");
+  cmd->add_option("--y-label", args->y_label,
+                  "y-axis title instead of the columns' (e.g. when several share one axis)");
   add_figure_output_options(*cmd, args->output, 1600, 1200);
   cmd->callback([args, &action] { action = [args] { run(*args); }; });
 }

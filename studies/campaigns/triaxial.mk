@@ -68,6 +68,7 @@ $(FIGURES)/triaxial-mohr.png: $(TRIAXIAL_TABLES)/campaign.json | $(RENDER)
 $(FIGURES)/triaxial-cohesion-Sr.png: $(TRIAXIAL_TABLES)/campaign.json | $(RENDER)
 	@mkdir -p $(@D)
 	$(RENDER) table $(<D)/cohesion_vs_Sr.csv --x Sr_percent --y c_Pa,c_fixed_phi_Pa \
+	  --y-label 'apparent cohesion c (kPa)' \
 	  --title 'Apparent cohesion against degree of saturation' -o $@
 $(FIGURES)/triaxial-Km-peak-Sr.png: $(TRIAXIAL_TABLES)/campaign.json | $(RENDER)
 	@mkdir -p $(@D)
