@@ -7,8 +7,13 @@
 //   campaign  every run's peak state, the runs grouped by (state, suction, branch), an
 //             envelope per group, c, K_m at peak and <Fcap> against Sr, and the
 //             drying/wetting comparison, as CSV and JSON tables in --out DIR.
+//   swcc      soil-water characteristic curve of suction-path runs.
+//   accuracy  the accuracy-cost study: each run's knob (read from its scene against the
+//             reference of its state), errors against the reference, wall times, envelopes
+//             and the cheapest settings within a tolerance (postproc/accuracy.hpp).
 // Exit status: 0 success, 2 bad input (a file, dataset or option; the message names it),
 // 1 anything else.
+#include "postproc/accuracy.hpp"
 #include "postproc/campaign.hpp"
 #include "postproc/errors.hpp"
 #include "postproc/mohr_coulomb.hpp"
@@ -233,6 +238,39 @@ int main(int argc, char** argv) {
       for (const std::string& r : runs)
         for (post::Record& row : post::swcc_rows(r)) rows.push_back(std::move(row));
       post::write_atomically(swcc_out, post::csv_text(post::swcc_columns(), rows));
+      return 0;
+    });
+  });
+
+  std::vector<std::string> references;
+  std::string accuracy_out;
+  double tolerance = 0.02;
+  bool accuracy_quiet = false;
+  CLI::App* a = app.add_subcommand(
+      "accuracy", "accuracy-cost study: error of each knob value against the reference, wall "
+                  "time, envelopes, cheapest settings within the tolerance");
+  a->add_option("runs", runs, "run.h5 files of the study (the references among them)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  a->add_option("--reference", references, "the reference run of a state (dry, wet; repeat)")
+      ->required()
+      ->allow_extra_args(false); // one file per --reference: not the positional runs
+  a->add_option("--out", accuracy_out, "directory for the tables (created if missing)")->required();
+  a->add_option("--tolerance", tolerance, "largest relative error of a recommended setting")
+      ->check(CLI::Range(1e-9, 1.0))
+      ->capture_default_str();
+  add_run_options(a, run_options);
+  a->add_flag("-q,--quiet", accuracy_quiet, "no tables on stdout");
+  a->callback([&] {
+    code = guarded([&] {
+      std::vector<post::AccuracyRun> read;
+      for (const std::string& r : runs) read.push_back(post::read_accuracy_run(r, run_options));
+      const post::AccuracyStudy study =
+          post::analyse_accuracy(std::move(read), references, tolerance);
+      post::write_accuracy(study, accuracy_out);
+      if (!accuracy_quiet)
+        std::printf("%zu runs, %zu knob values -> %s/ (accuracy.md: the tables)\n",
+                    study.runs.size(), study.points.size(), accuracy_out.c_str());
       return 0;
     });
   });

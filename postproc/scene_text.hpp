@@ -22,6 +22,8 @@ public:
   double number(const std::string& key) const;
   std::string string(const std::string& key) const;
   std::vector<std::string> string_list(const std::string& key) const;
+  /// Every key ("section.key") with its value text as written.
+  const std::map<std::string, std::string>& values() const { return values_; }
 
 private:
   const std::string& raw(const std::string& key) const;

@@ -31,7 +31,7 @@ namespace pendular::render {
 
 namespace {
 
-vtkSmartPointer<vtkTable> series_table(const ChartSeries& s, bool x_log) {
+vtkSmartPointer<vtkTable> series_table(const ChartSeries& s, bool x_log, bool y_log) {
   auto x = vtkSmartPointer<vtkDoubleArray>::New();
   x->SetName("x");
   auto y = vtkSmartPointer<vtkDoubleArray>::New();
@@ -40,6 +40,7 @@ vtkSmartPointer<vtkTable> series_table(const ChartSeries& s, bool x_log) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
     if (x_log && !(s.x[i] > 0)) continue; // a log axis cannot show x <= 0
+    if (y_log && !(s.y[i] > 0)) continue;
     x->InsertNextValue(s.x[i]);
     y->InsertNextValue(s.y[i]);
   }
@@ -95,7 +96,7 @@ vtkSmartPointer<vtkImageData> draw_chart(HeadlessWindow& window, const ChartSpec
   Bounds bx, by;
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const ChartSeries& s = spec.series[k];
-    auto table = series_table(s, spec.x_log);
+    auto table = series_table(s, spec.x_log, spec.y_log);
     if (table->GetNumberOfRows() == 0) continue;
     for (vtkIdType i = 0; i < table->GetNumberOfRows(); ++i) {
       bx.add(table->GetValue(i, 0).ToDouble());
@@ -127,6 +128,7 @@ vtkSmartPointer<vtkImageData> draw_chart(HeadlessWindow& window, const ChartSpec
   style_axis(chart->GetAxis(vtkAxis::BOTTOM), spec.x_label, font_size);
   style_axis(chart->GetAxis(vtkAxis::LEFT), spec.y_label, font_size);
   chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(spec.x_log);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(spec.y_log);
   // Ranges: given, or the data's widened to round values (linear axes); log axes keep
   // VTK's automatic range.
   vtkAxis* ax = chart->GetAxis(vtkAxis::BOTTOM);
@@ -136,9 +138,11 @@ vtkSmartPointer<vtkImageData> draw_chart(HeadlessWindow& window, const ChartSpec
     ax->SetBehavior(vtkAxis::FIXED);
     ax->SetRange(lo, hi);
   }
-  const auto [ylo, yhi] = spec.y_range ? *spec.y_range : nice_range(by.lo, by.hi, 6);
-  ay->SetBehavior(vtkAxis::FIXED);
-  ay->SetRange(ylo, yhi);
+  if (spec.y_range || !spec.y_log) {
+    const auto [ylo, yhi] = spec.y_range ? *spec.y_range : nice_range(by.lo, by.hi, 6);
+    ay->SetBehavior(vtkAxis::FIXED);
+    ay->SetRange(ylo, yhi);
+  }
   if (!spec.title.empty()) {
     chart->SetTitle(spec.title);
     apply_font(chart->GetTitleProperties(), font_size * 6 / 5, true);

@@ -28,7 +28,7 @@ struct ChartSeries {
 struct ChartSpec {
   std::string title, x_label, y_label;
   std::vector<ChartSeries> series;
-  bool x_log = false;
+  bool x_log = false, y_log = false; // log axes drop points <= 0
   bool legend = true;
   // Equal length per unit on both axes (Mohr circles must look like circles).
   bool equal_aspect = false;

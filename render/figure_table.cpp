@@ -18,6 +18,7 @@ ChartSpec table_chart(const std::vector<Table>& tables, const TableChartOptions&
   ChartSpec spec;
   spec.x_label = qx.label;
   spec.x_log = o.x_log;
+  spec.y_log = o.y_log;
   for (std::size_t k = 0; k < o.ys.size(); ++k)
     spec.y_label += (k ? ", " : "") + quantity_for(o.ys[k]).label;
 

@@ -19,7 +19,7 @@ struct TableChartOptions {
   std::optional<std::string> group;
   std::vector<std::string> labels; // one per table; default: the file stem
   ChartSeries::Style style = ChartSeries::Style::LinePoints;
-  bool x_log = false;
+  bool x_log = false, y_log = false;
 };
 
 // Throws InputError naming the table and column for unknown columns or non-numbers.

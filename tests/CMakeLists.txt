@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Shared test set-ups (tests/support/*.hpp), for this folder and its subfolders.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 # Unit tier: closed forms and limits. Scenario tier: small dynamic cases with stated
 # expectations. Regression tier: golden values on a small fixed scene. CLI tier: the

@@ -53,6 +53,7 @@ void add_table_command(CLI::App& app, Action& action) {
   auto* l = cmd->add_flag("--lines", args->lines, "lines only (default: lines and markers)");
   p->excludes(l);
   cmd->add_flag("--xlog", args->chart.x_log, "logarithmic x axis (e.g. suction)");
+  cmd->add_flag("--ylog", args->chart.y_log, "logarithmic y axis (e.g. relative error)");
   cmd->add_option("--title", args->title, "figure title");
   cmd->add_option("--y-label", args->y_label,
                   "y-axis title instead of the columns' (e.g. when several share one axis)");

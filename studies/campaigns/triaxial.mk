@@ -4,17 +4,22 @@
 # CONFINEMENTS  lateral stress σ3, kPa
 # SUCTIONS      suctions Δu of the wet runs, kPa, on the wetting branch (paper: wetting
 #               path values of its Sr table); every confinement also gets a dry run
+# TRIAXIAL_SET  extra key=value overrides for every run of the campaign, e.g.
+#               TRIAXIAL_SET=loading.max_axial_strain=0.05 (the runs are identical up to
+#               the end strain, so peaks that come earlier do not change)
 # Run ids: sigma3-<σ3>kPa_dry and sigma3-<σ3>kPa_suction-<Δu>kPa_wetting.
 CONFINEMENTS ?= 5 10 20
 SUCTIONS     ?= 5000 3000 80 50 30 20
+TRIAXIAL_SET ?=
+triaxial_set := $(foreach o,$(TRIAXIAL_SET),--set '$(o)')
 
 TRIAXIAL := $(RUNS)/triaxial
 
 
 $(foreach c,$(CONFINEMENTS),$(eval $(call run_rules,$(TRIAXIAL)/sigma3-$(c)kPa_dry,\
-  $(call dry_overrides,$(c)),$(SAMPLE),triaxial)))
+  $(call dry_overrides,$(c)) $(triaxial_set),$(SAMPLE),triaxial)))
 $(foreach c,$(CONFINEMENTS),$(foreach s,$(SUCTIONS),$(eval $(call run_rules,\
-  $(TRIAXIAL)/sigma3-$(c)kPa_suction-$(s)kPa_wetting,$(call wet_overrides,$(s),wetting,$(c)),\
+  $(TRIAXIAL)/sigma3-$(c)kPa_suction-$(s)kPa_wetting,$(call wet_overrides,$(s),wetting,$(c)) $(triaxial_set),\
   $(SAMPLE),triaxial))))
 $(eval $(call campaign_scenes,triaxial))
 

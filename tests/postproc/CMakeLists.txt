@@ -2,7 +2,8 @@
 # statistical coverage of the Mohr-Coulomb fits, peak detection on synthetic curves, the
 # campaign layer on synthetic runs (under a few seconds together), and real run files made
 # by the solver in the test itself (pendular_post_run_tests: a few seconds).
-add_executable(pendular_post_tests test_mohr_coulomb.cpp test_peak.cpp test_campaign.cpp)
+add_executable(pendular_post_tests test_mohr_coulomb.cpp test_peak.cpp test_campaign.cpp
+                                  test_accuracy.cpp)
 target_link_libraries(pendular_post_tests PRIVATE pendular_post GTest::gtest_main)
 gtest_discover_tests(pendular_post_tests TEST_PREFIX postproc. DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 

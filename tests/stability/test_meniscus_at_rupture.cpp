@@ -1,5 +1,5 @@
 // A meniscus held at its rupture distance with round-off noise (issue 8): two spheres
-// (set-up of tests/wet/test_meniscus_life_cycle.cpp, R1 = 20 µm, R2 = 30 µm, Δu = 30 kPa,
+// (set-up of tests/support/two_spheres.hpp, R1 = 20 µm, R2 = 30 µm, Δu = 30 kPa,
 // wetting) at Un = U_rupture·(1 + ξ), ξ uniform in ±1e-12, for 1000 steps. Expectations:
 //  - the bridge exists while Un ≤ U_rupture and breaks at the first step with Un > U_rupture
 //    (about half the noisy samples), so it breaks within the first few steps;
@@ -14,8 +14,7 @@
 //    fold law at the noise amplitude, with a 50% margin for the law's curvature); and
 //    F_rup is the Young-Laplace rupture force to the table's 2e-4 (tests/bridge).
 //  - at contact it forms again (the life cycle goes on).
-#include "bridge/exact_solver.hpp"
-#include "loading/wetting.hpp"
+#include "support/two_spheres.hpp"
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numbers>
@@ -24,31 +23,10 @@
 using namespace pendular;
 
 namespace {
-constexpr double R1 = 2e-5, R2 = 3e-5, gamma_ = 0.073, suction = 30e3;
+using namespace pendular::test_support;
 
-struct Pair {
-  Simulation sim;
-  Pair() {
-    sim.particles.add(Vec3(0, 0, 0), R1, 2600);
-    sim.particles.add(Vec3(R1 + R2, 0, 0), R2, 2600);
-    sim.walls.lower = {-1, -1, -1};
-    sim.walls.upper = {1, 1, 1};
-    sim.prepare();
-    physics::CapillaryParams p;
-    p.suction = suction;
-    p.surface_tension = gamma_;
-    p.branch = physics::HydraulicBranch::wetting;
-    sim.set_capillary(loading::build_capillary_table(sim, p, 1.0), p, false);
-  }
-  /// Sphere 2 at separation un, both at rest; one step; attractive force on 2 and existence.
-  std::pair<double, bool> at(double un) {
-    sim.particles.position[0] = Vec3::Zero();
-    sim.particles.position[1] = Vec3(R1 + R2 + un, 0, 0);
-    sim.particles.velocity[0] = sim.particles.velocity[1] = Vec3::Zero();
-    sim.step();
-    const bool exists = !sim.contacts.meniscus.empty() && sim.contacts.meniscus[0];
-    return {-sim.particles.force[1].x(), exists};
-  }
+struct Pair : TwoSpheres {
+  Pair() { wet(physics::HydraulicBranch::wetting); }
 };
 } // namespace
 
@@ -62,8 +40,8 @@ TEST(MeniscusAtRupture, HeldAtRuptureWithNoiseBreaksOnceAndStaysBroken) {
   ASSERT_TRUE(e_ref);
   ASSERT_TRUE(std::isfinite(f_ref));
   ASSERT_GT(f_ref, 0.0);
-  const bridge::ExactSolver exact({R2 / R1, suction * R2 / gamma_, 0.0});
-  const double f_rup_exact = 2 * std::numbers::pi * gamma_ * R2 * exact.rupture().bridge.force;
+  const bridge::ExactSolver exact(pair_case());
+  const double f_rup_exact = dimensional_force(exact.rupture().bridge.force);
   EXPECT_NEAR(f_ref / f_rup_exact, 1.0, 2e-4);
   const auto fold = [&](double eps) {
     auto [f, e] = pair.at(s_rup * (1 - eps));

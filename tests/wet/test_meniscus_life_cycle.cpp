@@ -2,8 +2,7 @@
 // CapillaryLaw): the DEM force equals the Young-Laplace solution at each separation,
 // the bridge breaks at the rupture separation, does not re-form until contact, and the
 // drying and wetting branches start differently.
-#include "bridge/exact_solver.hpp"
-#include "loading/wetting.hpp"
+#include "support/two_spheres.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,40 +12,12 @@
 using namespace pendular;
 
 namespace {
-constexpr double R1 = 2e-5, R2 = 3e-5, gamma_ = 0.073, suction = 30e3;
-
-struct Pair {
-  Simulation sim;
-  explicit Pair(double separation) {
-    sim.particles.add(Vec3(0, 0, 0), R1, 2600);
-    sim.particles.add(Vec3(R1 + R2 + separation, 0, 0), R2, 2600);
-    sim.walls.lower = {-1, -1, -1};
-    sim.walls.upper = {1, 1, 1};
-    sim.prepare();
-  }
-  void wet(physics::HydraulicBranch branch) {
-    physics::CapillaryParams p;
-    p.suction = suction;
-    p.surface_tension = gamma_;
-    p.branch = branch;
-    sim.set_capillary(loading::build_capillary_table(sim, p, 1.0), p,
-                      branch == physics::HydraulicBranch::drying);
-  }
-  /// Places sphere 2 at separation un (quasi-static: at rest), steps once, returns the
-  /// attractive force along the axis on sphere 2 (N) and whether a meniscus exists.
-  std::pair<double, bool> at(double un) {
-    sim.particles.position[1] = Vec3(R1 + R2 + un, 0, 0);
-    sim.particles.velocity[0] = sim.particles.velocity[1] = Vec3::Zero();
-    sim.particles.position[0] = Vec3::Zero();
-    sim.step();
-    const bool exists = !sim.contacts.meniscus.empty() && sim.contacts.meniscus[0];
-    return {-sim.particles.force[1].x(), exists};
-  }
-};
+using namespace pendular::test_support;
+using Pair = TwoSpheres;
 
 // Independent reference: the exact Young-Laplace solver, dimensionless by R2.
 bridge::ExactSolver exact() {
-  return bridge::ExactSolver({R2 / R1, suction * R2 / gamma_, 0.0});
+  return bridge::ExactSolver(pair_case());
 }
 } // namespace
 
@@ -57,7 +28,7 @@ TEST(MeniscusLifeCycle, ForceFollowsYoungLaplaceAndBreaksAtRupture) {
   Pair pair(0.0);
   pair.wet(physics::HydraulicBranch::wetting);
   // At contact: the Un = 0 force (also for a small overlap, elastic part aside).
-  const double f0 = 2 * std::numbers::pi * gamma_ * R2 * ref.at_contact().force;
+  const double f0 = dimensional_force(ref.at_contact().force);
   auto [fc, ec] = pair.at(0.0);
   EXPECT_TRUE(ec);
   // Table interpolation error is below 1e-4 relative (tests/bridge); allow 2e-4.
@@ -67,7 +38,7 @@ TEST(MeniscusLifeCycle, ForceFollowsYoungLaplaceAndBreaksAtRupture) {
     const double un = s_rup * (k / 40.0) * (1 - 1e-6);
     auto [f, e] = pair.at(un);
     ASSERT_TRUE(e) << "broke early at Un = " << un;
-    const double fe = 2 * std::numbers::pi * gamma_ * R2 * ref.at_separation(un / R2).force;
+    const double fe = dimensional_force(ref.at_separation(un / R2).force);
     EXPECT_NEAR(f / fe, 1.0, 2e-4) << "Un/U_rup = " << un / s_rup;
   }
   // Just beyond rupture (relative 1e-4, above the table's rupture accuracy of 1e-5): gone.
