@@ -29,15 +29,21 @@ std::string unquoted(const std::string& s) {
   return s.size() >= 2 && s.front() == '"' && s.back() == '"' ? s.substr(1, s.size() - 2) : s;
 }
 
-// Keys of [output] say what is recorded, not what is simulated (the state is bitwise the
-// same for any series interval), so they never make a knob.
+// Keys that change what is recorded or where the run stops, not what is simulated up to
+// there, never make a knob: [output] (the state is bitwise the same for any series
+// interval), engine.max_steps and loading.max_axial_strain (a run is the same up to its
+// end; a shorter one has the start quantities and, if its peak came, the peak ones).
+bool truncation_or_output(const std::string& k) {
+  return k.rfind("output.", 0) == 0 || k == "engine.max_steps" || k == "loading.max_axial_strain";
+}
+
 std::vector<std::string> differing_keys(const AccuracyRun& a, const AccuracyRun& ref) {
   std::set<std::string> keys;
   for (const auto& [k, v] : a.scene)
     if (!ref.scene.count(k) || ref.scene.at(k) != v) keys.insert(k);
   for (const auto& [k, v] : ref.scene)
     if (!a.scene.count(k)) keys.insert(k);
-  std::erase_if(keys, [](const std::string& k) { return k.rfind("output.", 0) == 0; });
+  std::erase_if(keys, truncation_or_output);
   return {keys.begin(), keys.end()};
 }
 
@@ -542,7 +548,16 @@ void write_accuracy(const AccuracyStudy& s, const std::filesystem::path& dir) {
   };
   for (const KnobPoint& p : s.points) {
     add("accuracy", point_record(p));
-    add("knob_" + p.state + "_" + p.knob, point_record(p));
+    // The per-knob tables carry the state's floor beside each error, a flat line on a
+    // figure: errors below it are round-off amplified by the chaotic dynamics.
+    Record r = point_record(p);
+    const auto floor = std::find_if(s.points.begin(), s.points.end(), [&](const KnobPoint& o) {
+      return o.state == p.state && o.knob == "floor";
+    });
+    const auto& qs = accuracy_quantities();
+    for (std::size_t k = 0; k < qs.size(); ++k)
+      r.push_back({std::string(qs[k].name) + "_floor", floor != s.points.end() ? floor->errors[k] : nan});
+    add("knob_" + p.state + "_" + p.knob, std::move(r));
   }
   for (const AccuracyEnvelope& e : s.envelopes) add("envelopes", envelope_record(s, e));
   for (const Recommendation& r : s.recommended) add("recommended", recommendation_record(r));

@@ -4,7 +4,9 @@
 // quantity against the reference and the wall time it took.
 //
 // The knob of a run is read, not declared: its effective scene (attribute `scene`) is
-// compared key by key with the reference's, and the differing keys name it:
+// compared key by key with the reference's, and the differing keys name it (keys of
+// [output], engine.max_steps and loading.max_axial_strain excepted: they change what is
+// recorded or where the run stops, not the run up to there):
 //   engine.timestep_safety              timestep_safety (relative change < 1e-4: floor,
 //                                       a change with no physical meaning that measures
 //                                       the chaotic scatter of the result)

@@ -23,6 +23,9 @@ ACCURACY_DAMPING   ?= 0.05 0.1 0.4 0.7
 ACCURACY_SKIN      ?= 0.1 1
 ACCURACY_TABLES    ?= 0.25 0.5 1 2 8
 ACCURACY_MODELS    ?= toroidal
+# The exact model solves every meniscus at every step (~1 s per step at 1,000 spheres):
+# its run stops at this axial strain, enough for the start of compression (Sr, K_m).
+ACCURACY_EXACT_STRAIN ?= 0.0002
 # Round-off floor: the reference with its time step changed by k·1e-6 (no physical
 # change). The spread of these runs is the chaotic scatter a knob's error is read against.
 ACCURACY_FLOOR     ?= 1 2 3
@@ -120,6 +123,8 @@ $(foreach v,$(ACCURACY_TABLES),$(call acc_run,wet,tables-$(v),$(acc_ref_knobs) \
   --set capillary.table_refinement=$(v)))
 $(foreach m,$(ACCURACY_MODELS),$(call acc_run,wet,model-$(m),$(acc_ref_knobs) \
   --set 'capillary.model="$(m)"'))
+$(if $(ACCURACY_EXACT_STRAIN),$(call acc_run,wet,model-exact,$(acc_ref_knobs) \
+  --set 'capillary.model="exact"' --set loading.max_axial_strain=$(ACCURACY_EXACT_STRAIN)))
 endif
 $(eval $(call campaign_scenes,accuracy))
 
@@ -135,8 +140,8 @@ $(ACCURACY_TABLE_DIR)/accuracy.json: $(addsuffix /run.h5,$(ACCURACY_RUNS)) | $(P
 	  $^ --out $(@D) -q
 
 # Figures: for each knob, the relative error of every quantity against the wall time per
-# run, log-log (the reference, at error 0, is off a log axis; the skin changes nothing and
-# has its table only).
+# run, log-log, with the floor of q_peak and ε1 at peak as flat lines (the reference, at
+# error 0, is off a log axis; the skin changes nothing and has its table only).
 acc_axis_timestep_safety := $(ACCURACY_SAFETY)
 acc_axis_inertial_number := $(ACCURACY_INERTIAL)
 acc_axis_damping := $(ACCURACY_DAMPING)
@@ -147,7 +152,8 @@ acc_errors_wet := $(acc_errors_dry),Sr_start_rel_err,Sr_peak_rel_err,Km_start_re
 define acc_figure
 $(FIGURES)/accuracy-$(1)-$(2).png: $(ACCURACY_TABLE_DIR)/accuracy.json | $$(RENDER)
 	@mkdir -p $$(@D)
-	$$(RENDER) table $$(<D)/knob_$(1)_$(2).csv --x wall_s --y $(acc_errors_$(1)) --xlog --ylog \
+	$$(RENDER) table $$(<D)/knob_$(1)_$(2).csv --x wall_s \
+	  --y $(acc_errors_$(1)),q_peak_floor,eps1_peak_floor --xlog --ylog \
 	  --y-label 'relative error against the reference' --title '$(1): $(subst _, ,$(2))' -o $$@
 ACCURACY_FIGURES += $(FIGURES)/accuracy-$(1)-$(2).png
 endef
