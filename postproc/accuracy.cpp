@@ -198,21 +198,14 @@ void reduce(KnobPoint& pt, const AccuracyStudy& s, const std::vector<double>& re
   }
 }
 
-constexpr std::size_t kAll = std::size_t(-1); // every quantity
-
-double largest_error(const KnobPoint& p, std::size_t only) {
-  double e = 0.0;
-  for (std::size_t k = 0; k < p.errors.size(); ++k)
-    if ((only == kAll || only == k) && std::isfinite(p.errors[k])) e = std::max(e, p.errors[k]);
-  return e;
+// The error of quantity q at a point, 0 when it has none (its point is then incomplete).
+double largest_error(const KnobPoint& p, std::size_t q) {
+  return std::isfinite(p.errors[q]) ? p.errors[q] : 0.0;
 }
 
-bool complete(const KnobPoint& p, std::size_t only) {
-  const auto& qs = accuracy_quantities();
-  for (std::size_t k = 0; k < qs.size(); ++k)
-    if ((only == kAll || only == k) && applies(qs[k], p.state) && !std::isfinite(p.errors[k]))
-      return false; // no peak (or no value): not an acceptable setting
-  return true;
+// False when quantity q has no value at the point (no peak): not an acceptable setting.
+bool complete(const KnobPoint& p, std::size_t q) {
+  return !applies(accuracy_quantities()[q], p.state) || std::isfinite(p.errors[q]);
 }
 
 } // namespace
@@ -364,65 +357,48 @@ AccuracyStudy analyse_accuracy(std::vector<AccuracyRun> runs,
     }
   }
 
-  // Recommendations: per (state, knob), the cheapest value within the tolerance, for all
-  // quantities together and for each alone.
+  // Recommendations (accuracy.hpp): per (state, knob), the cheapest value whose error plus
+  // the state's floor stays within the tolerance, so that round-off noise can not pass a
+  // biased setting; for each quantity alone, and for "all" the floor leaves room for.
   const auto& qs = accuracy_quantities();
   for (const auto& [state, knob] : knobs) {
     if (knob == "settings" || knob == "floor") continue;
+    const auto floor = std::find_if(s.points.begin(), s.points.end(), [&](const KnobPoint& p) {
+      return p.state == state && p.knob == "floor";
+    });
+    const auto floor_of = [&](std::size_t q) {
+      return floor != s.points.end() && std::isfinite(floor->errors[q]) ? floor->errors[q] : 0.0;
+    };
     double ref_wall = nan;
     for (const KnobPoint& p : s.points)
       if (p.state == state && p.knob == knob && p.reference) ref_wall = p.wall_seconds;
-    // A quantity that a null perturbation (the floor) already moves beyond the tolerance
-    // can not tell settings apart: it is left out of "all" and named there.
     std::vector<std::size_t> resolvable;
     std::string unresolved;
-    for (std::size_t k = 0; k < qs.size(); ++k) {
-      if (!applies(qs[k], state)) continue;
-      const auto floor = std::find_if(s.points.begin(), s.points.end(), [&](const KnobPoint& p) {
-        return p.state == state && p.knob == "floor";
-      });
-      if (floor != s.points.end() && floor->errors[k] > tolerance)
-        unresolved += (unresolved.empty() ? "" : " ") + std::string(qs[k].name);
+    for (std::size_t q = 0; q < qs.size(); ++q) {
+      if (!applies(qs[q], state)) continue;
+      if (floor_of(q) >= tolerance)
+        unresolved += (unresolved.empty() ? "" : " ") + std::string(qs[q].name);
       else
-        resolvable.push_back(k);
+        resolvable.push_back(q);
     }
     for (std::size_t k = 0; k <= qs.size(); ++k) {
-      const std::size_t only = k < qs.size() ? k : kAll;
-      if (only != kAll && !applies(qs[only], state)) continue;
-      Recommendation rec{state, knob, only != kAll ? qs[only].name : "all", "", nan,
-                         nan,   nan,  only != kAll ? "" : unresolved};
-      const auto within = [&](const KnobPoint& p) {
-        if (only != kAll) return complete(p, only) && largest_error(p, only) <= tolerance;
-        return std::all_of(resolvable.begin(), resolvable.end(), [&](std::size_t q) {
-          return complete(p, q) && largest_error(p, q) <= tolerance;
-        });
-      };
-      // With every quantity below the floor nothing can be recommended on "all".
-      if (only == kAll && resolvable.empty()) {
-        s.recommended.push_back(rec);
-        continue;
-      }
+      if (k < qs.size() && !applies(qs[k], state)) continue;
+      const std::vector<std::size_t> judged =
+          k < qs.size() ? std::vector<std::size_t>{k} : resolvable;
+      Recommendation rec{state, knob, k < qs.size() ? qs[k].name : "all", "", nan,
+                         nan,   nan,  k < qs.size() ? "" : unresolved};
       for (const KnobPoint& p : s.points) {
-        if (p.state != state || p.knob != knob || !within(p)) continue;
-        if (rec.value.empty() || p.wall_seconds < rec.wall_seconds) {
-          rec.value = p.value;
-          rec.wall_seconds = p.wall_seconds;
-          rec.error = largest_error(p, only);
+        if (p.state != state || p.knob != knob || judged.empty()) continue;
+        double worst = 0.0;
+        bool accepted = true;
+        for (std::size_t q : judged) {
+          accepted = accepted && complete(p, q) && largest_error(p, q) + floor_of(q) <= tolerance;
+          worst = std::max(worst, largest_error(p, q));
         }
+        if (accepted && (rec.value.empty() || p.wall_seconds < rec.wall_seconds))
+          rec.value = p.value, rec.wall_seconds = p.wall_seconds, rec.error = worst;
       }
-      if (!rec.value.empty()) {
-        rec.speedup = ref_wall / rec.wall_seconds;
-        if (only == kAll) {
-          rec.error = 0.0;
-          for (std::size_t q : resolvable) {
-            const auto& p =
-                *std::find_if(s.points.begin(), s.points.end(), [&](const KnobPoint& o) {
-                  return o.state == state && o.knob == knob && o.value == rec.value;
-                });
-            rec.error = std::max(rec.error, largest_error(p, q));
-          }
-        }
-      }
+      if (!rec.value.empty()) rec.speedup = ref_wall / rec.wall_seconds;
       s.recommended.push_back(rec);
     }
   }
@@ -521,11 +497,10 @@ std::string markdown(const AccuracyStudy& s) {
   }
   char tol[32];
   std::snprintf(tol, sizeof tol, "%g %%", 100 * s.tolerance);
-  md +=
-      std::string("\n#### Cheapest value within ") + tol +
-      " of the reference (every quantity the floor resolves)\n\n| state | knob | value | wall s | "
-      "speed-up | largest error | left out (floor above tolerance) "
-      "|\n|---|---|---|---|---|---|---|\n";
+  md += std::string("\n#### Cheapest value with error + floor within ") + tol +
+        " of the reference (every quantity the floor leaves room for)\n\n| state | knob | value | "
+        "wall s | speed-up | largest error | left out (floor at or above the tolerance) "
+        "|\n|---|---|---|---|---|---|---|\n";
   for (const Recommendation& r : s.recommended)
     if (r.quantity == "all")
       md += "| " + r.state + " | " + r.knob + " | " + (r.value.empty() ? "none" : r.value) + " | " +
@@ -556,7 +531,8 @@ void write_accuracy(const AccuracyStudy& s, const std::filesystem::path& dir) {
     });
     const auto& qs = accuracy_quantities();
     for (std::size_t k = 0; k < qs.size(); ++k)
-      r.push_back({std::string(qs[k].name) + "_floor", floor != s.points.end() ? floor->errors[k] : nan});
+      r.push_back(
+          {std::string(qs[k].name) + "_floor", floor != s.points.end() ? floor->errors[k] : nan});
     add("knob_" + p.state + "_" + p.knob, std::move(r));
   }
   for (const AccuracyEnvelope& e : s.envelopes) add("envelopes", envelope_record(s, e));

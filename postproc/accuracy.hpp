@@ -26,10 +26,11 @@
 // sample_size the reference is the largest N (its mean over seeds): results converge
 // towards large samples, not towards the study's reference sample.
 //
-// Recommendation: per (state, knob), the cheapest value (mean wall time) whose errors are
-// all within the tolerance, for each quantity alone and for "all" quantities together;
-// "all" leaves out, and names, the quantities that the floor already moves beyond the
-// tolerance (no setting can be told apart by them). Speed-up against the axis' reference.
+// Recommendation: per (state, knob), the cheapest value (mean wall time) whose error plus
+// the state's floor stays within the tolerance (so that the chaotic noise of one run can
+// not pass a biased setting), for each quantity alone and for "all" quantities together;
+// "all" leaves out, and names, the quantities whose floor alone reaches the tolerance (no
+// setting can be told apart by them). Speed-up against the axis' reference.
 #include "postproc/campaign.hpp"
 #include "postproc/mohr_coulomb.hpp"
 #include "postproc/run_summary.hpp"

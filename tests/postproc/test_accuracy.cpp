@@ -146,20 +146,24 @@ TEST(Accuracy, FloorIsTheWorstNullPerturbationAndUnresolvedQuantitiesAreLeftOut)
       run("ref", false, {}, 100.0),
       run("f1", false, {{"engine.timestep_safety", "0.2000002"}}, 100.0, 1.005),
       run("f2", false, {{"engine.timestep_safety", "0.2000004"}}, 100.0, 0.99),
-      run("s05", false, {{"engine.timestep_safety", "0.5"}}, 40.0, 1.015),
+      run("s05", false, {{"engine.timestep_safety", "0.5"}}, 40.0, 1.005),
+      run("s08", false, {{"engine.timestep_safety", "0.8"}}, 25.0, 1.015),
   };
   runs[1].summary.eps1_peak = 0.025; // the floor moves ε1 at peak by 25 %
   runs[3].summary.eps1_peak = 0.03;
+  runs[4].summary.eps1_peak = 0.03;
   const AccuracyStudy s = analyse_accuracy(std::move(runs), {"ref"}, 0.02);
   const KnobPoint& f = point(s, "dry", "floor", "perturbed");
   EXPECT_EQ(f.runs.size(), 3u);
   EXPECT_NEAR(f.errors[0], 0.01, 1e-12);
   EXPECT_NEAR(f.errors[1], 0.25, 1e-12);
-  // ε1 at peak is left out of "all": 0.5 qualifies on q_peak alone.
+  // ε1 at peak is left out of "all"; on q_peak, 0.5 (0.5 % + floor 1 % ≤ 2 %) qualifies and
+  // 0.8 (1.5 %, within 2 % alone) does not once the floor is added.
   const Recommendation& r = recommendation(s, "timestep_safety", "all");
   EXPECT_EQ(r.value, "0.5");
   EXPECT_EQ(r.left_out, "eps1_peak");
-  EXPECT_EQ(recommendation(s, "timestep_safety", "eps1_peak").value, "0.2");
+  EXPECT_EQ(recommendation(s, "timestep_safety", "q_peak").value, "0.5");
+  EXPECT_EQ(recommendation(s, "timestep_safety", "eps1_peak").value, ""); // floor 25 %
 
   // A floor beyond the tolerance on every quantity: nothing is recommended on "all"
   // (not the cheapest value by default).
