@@ -28,14 +28,13 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 
-# Code version recorded in every run file.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE PENDULAR_GIT_DESCRIBE
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PENDULAR_GIT_DESCRIBE)
-  set(PENDULAR_GIT_DESCRIBE "unknown")
-endif()
+# Code version recorded in every run file: regenerated at every build (cmake/version.cmake).
+set(PENDULAR_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/pendular_version.hpp)
+add_custom_target(pendular_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${PENDULAR_VERSION_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${PENDULAR_VERSION_HEADER}
+  COMMENT "Code version for run files")
 
 enable_testing()
 

@@ -154,6 +154,16 @@ std::pair<std::string, double> reference_value(const std::string& knob, const Ac
   return {"reference", nan};
 }
 
+// Knobs whose results converge towards one end of their axis: (knob, the end is the
+// largest value). The capillary model's end is the finest table (toroidal, exact: no x).
+const std::vector<std::pair<std::string, bool>>& converged_ends() {
+  static const std::vector<std::pair<std::string, bool>> e = {{"timestep_safety", false},
+                                                              {"inertial_number", false},
+                                                              {"sample_size", true},
+                                                              {"capillary_model", true}};
+  return e;
+}
+
 bool applies(const AccuracyQuantity& q, const std::string& state) {
   return !q.wet_only || state == "wet";
 }
@@ -309,22 +319,25 @@ AccuracyStudy analyse_accuracy(std::vector<AccuracyRun> runs,
     reduce(pt, s, values_of(s.runs[s.reference.at(pt.state)].summary));
     s.points.push_back(pt);
   }
-  // Sample size converges towards large N: its reference is the largest N (the mean over
-  // its seeds), not the study's reference sample.
-  for (const std::string state : {"dry", "wet"}) {
-    KnobPoint* largest = nullptr;
-    for (KnobPoint& p : s.points)
-      if (p.state == state && p.knob == "sample_size" && (!largest || p.x > largest->x))
-        largest = &p;
-    if (!largest) continue;
-    std::vector<double> ref;
-    for (const Stat& v : largest->values) ref.push_back(v.mean);
-    for (KnobPoint& p : s.points)
-      if (p.state == state && p.knob == "sample_size") {
-        reduce(p, s, ref);
-        p.reference = &p == largest;
-      }
-  }
+  // Knobs with a converged end are measured against their most converged value (the mean
+  // over its runs), not against the study's reference: the smallest time step and inertial
+  // number, the largest N and the finest table. Damping has no converged end.
+  for (const std::string state : {"dry", "wet"})
+    for (const auto& [knob, finest_is_max] : converged_ends()) {
+      KnobPoint* end = nullptr;
+      for (KnobPoint& p : s.points)
+        if (p.state == state && p.knob == knob && std::isfinite(p.x) &&
+            (!end || (finest_is_max ? p.x > end->x : p.x < end->x)))
+          end = &p;
+      if (!end) continue;
+      std::vector<double> ref;
+      for (const Stat& v : end->values) ref.push_back(v.mean);
+      for (KnobPoint& p : s.points)
+        if (p.state == state && p.knob == knob) {
+          reduce(p, s, ref);
+          p.reference = &p == end;
+        }
+    }
   std::stable_sort(s.points.begin(), s.points.end(), [](const KnobPoint& a, const KnobPoint& b) {
     if (a.state != b.state) return a.state < b.state;
     if (a.knob != b.knob) return a.knob < b.knob;

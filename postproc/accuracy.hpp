@@ -22,9 +22,11 @@
 // The reference itself is the reference point of every knob (error 0).
 //
 // Error of a quantity at a knob value: |mean − reference| / |reference|, the mean over the
-// value's runs that have a peak. For the floor, the largest such deviation of one run. For
-// sample_size the reference is the largest N (its mean over seeds): results converge
-// towards large samples, not towards the study's reference sample.
+// value's runs that have a peak. For the floor, the largest such deviation of one run.
+// Knobs with a converged end are measured against their most converged value (mean over
+// its runs), not against the study's reference: the smallest timestep_safety and
+// inertial_number, the largest N (seeds pooled), the finest table; damping and skin against
+// the study's reference.
 //
 // Recommendation: per (state, knob), the cheapest value (mean wall time) whose error plus
 // the state's floor stays within the tolerance (so that the chaotic noise of one run can

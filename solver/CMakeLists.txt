@@ -38,7 +38,10 @@ add_library(pendular_solver STATIC
 target_include_directories(pendular_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pendular_solver PUBLIC pendular_runfile pendular_bridge Eigen3::Eigen OpenMP::OpenMP_CXX CLI11::CLI11
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-target_compile_definitions(pendular_solver PUBLIC PENDULAR_VERSION="${PROJECT_VERSION}-${PENDULAR_GIT_DESCRIBE}")
+# Only run_command.cpp reads the version header, so a new commit recompiles that file alone.
+add_dependencies(pendular_solver pendular_version)
+set_source_files_properties(app/run_command.cpp PROPERTIES
+  INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated OBJECT_DEPENDS ${PENDULAR_VERSION_HEADER})
 vtk_module_autoinit(TARGETS pendular_solver MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 # The command line as a library: pendular-solve is its main(), and tests/fuzz drives it

@@ -2,8 +2,9 @@
 #
 # A run is a folder $(RUNS)/<campaign>/<id>/ holding
 #   scene.toml   the exact scene it runs: the scale's base scene with the run's overrides,
-#                every key explicit (`pendular-solve scene`); rewritten only when it changes,
-#                so changing a run's parameters redoes that run and nothing else
+#                every key explicit (`pendular-solve scene`); rewritten only when a key
+#                changes (comments aside), so changing a run's parameters redoes that run
+#                and nothing else
 #   run.h5       the results; the run is done when it exists (the solver writes run.h5.part
 #                and renames it at the end)
 #   vtk/, run.pvd, run.log
@@ -42,7 +43,8 @@ define run_rules
 $(1)/scene.toml: $$(BASE_SCENE) FORCE | $$(SOLVER)
 	@mkdir -p $$(@D)
 	@$$(SOLVER) scene $$(BASE_SCENE) $(2) > $$@.new || { rm -f $$@.new; exit 2; }
-	@if cmp -s $$@.new $$@; then rm -f $$@.new; else mv $$@.new $$@; fi
+	@if cmp -s <(grep -v '^#' $$@.new) <(grep -v '^#' $$@ 2>/dev/null); then rm -f $$@.new; \
+	  else mv $$@.new $$@; fi
 
 $(1)/run.h5: $(1)/scene.toml $(if $(3),$(3)/run.h5) | $$(SOLVER) $(4)-scenes
 	$$(call run_prefix,$(1)) $$(SOLVER) run $$< --out $$(@D) --threads $$(THREADS) --quiet \

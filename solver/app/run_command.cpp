@@ -18,9 +18,7 @@
 #include <fstream>
 #include <iostream>
 
-#ifndef PENDULAR_VERSION
-#define PENDULAR_VERSION "unknown"
-#endif
+#include "pendular_version.hpp" // generated at build time: PENDULAR_VERSION
 
 namespace pendular::app {
 

@@ -23,9 +23,11 @@ ACCURACY_DAMPING   ?= 0.05 0.1 0.4 0.7
 ACCURACY_SKIN      ?= 0.1 1
 ACCURACY_TABLES    ?= 0.25 0.5 1 2 8
 ACCURACY_MODELS    ?= toroidal
-# The exact model solves every meniscus at every step (~1 s per step at 1,000 spheres):
-# its run stops at this axial strain, enough for the start of compression (Sr, K_m).
-ACCURACY_EXACT_STRAIN ?= 0.0002
+# The exact model solves every meniscus at every step (3.3 s per step at 1,000 spheres): a
+# run with it stops at this axial strain, enough for the start of compression (Sr, K_m).
+# Off by default (about an hour at 1,000 spheres); docs/accuracy.md compares it with the
+# tables on the wet state directly. E.g. ACCURACY_EXACT_STRAIN=0.0002.
+ACCURACY_EXACT_STRAIN ?=
 # Round-off floor: the reference with its time step changed by k·1e-6 (no physical
 # change). The spread of these runs is the chaotic scatter a knob's error is read against.
 ACCURACY_FLOOR     ?= 1 2 3

@@ -111,6 +111,28 @@ TEST(Accuracy, KnobsAreReadFromTheScenesAndErrorsAreRelativeToTheReference) {
   EXPECT_NEAR(r.error, 0.01, 1e-12);
 }
 
+TEST(Accuracy, KnobsWithAConvergedEndAreComparedWithThatEnd) {
+  // The time step converges as it shrinks: its axis is measured against 0.1, not against
+  // the study's reference at 0.2 (2 % above it here); damping has no converged end.
+  std::vector<AccuracyRun> runs = {
+      run("ref", false, {}, 100.0),
+      run("s01", false, {{"engine.timestep_safety", "0.1"}}, 200.0, 1.0 / 1.02),
+      run("s05", false, {{"engine.timestep_safety", "0.5"}}, 40.0, 1.01 / 1.02),
+      run("d04", false, {{"engine.damping", "0.4"}}, 100.0, 1.03),
+  };
+  const AccuracyStudy s = analyse_accuracy(std::move(runs), {"ref"}, 0.02);
+  EXPECT_TRUE(point(s, "dry", "timestep_safety", "0.1").reference);
+  EXPECT_FALSE(point(s, "dry", "timestep_safety", "0.2").reference);
+  EXPECT_NEAR(point(s, "dry", "timestep_safety", "0.2").errors[0], 0.02, 1e-12);
+  EXPECT_NEAR(point(s, "dry", "timestep_safety", "0.5").errors[0], 0.01, 1e-12);
+  EXPECT_TRUE(point(s, "dry", "damping", "0.2").reference);
+  EXPECT_NEAR(point(s, "dry", "damping", "0.4").errors[0], 0.03, 1e-12);
+  // Cheapest within 2 % of the converged end: 0.5 (1 %), 5× faster than 0.1.
+  const Recommendation& r = recommendation(s, "timestep_safety", "q_peak");
+  EXPECT_EQ(r.value, "0.5");
+  EXPECT_NEAR(r.speedup, 5.0, 1e-12);
+}
+
 TEST(Accuracy, SampleSizeIsComparedWithTheLargestNAndPoolsSeeds) {
   std::vector<AccuracyRun> runs = {run("ref", true, {}, 10.0)};
   // N = 500: seeds at −6 % and +2 % (mean −2 %); N = 4000 (largest): +1 % and +3 % (+2 %).

@@ -80,7 +80,9 @@ TEST(SwccTable, BothBranchesFromRealSuctionPaths) {
     EXPECT_EQ(d.branch, "drying");
     EXPECT_NEAR(w.suction, 5e6 * std::pow(2e4 / 5e6, k / 4.0), 1e-9 * w.suction);
     EXPECT_NEAR(d.suction, 2e4 * std::pow(5e6 / 2e4, k / 4.0), 1e-9 * d.suction);
-    if (k > 0) EXPECT_GT(w.sr, rows[k - 1].sr) << "wetting: Sr must grow as suction falls";
+    if (k > 0) {
+      EXPECT_GT(w.sr, rows[k - 1].sr) << "wetting: Sr must grow as suction falls";
+    }
   }
   for (int k = 0; k < 5; ++k) {
     const Row& w = rows[k];

@@ -30,7 +30,8 @@ declare -A mtime
 for f in $done_runs; do mtime[$f]=$(stat -c %Y.%y "$f"); done
 
 status=$(campaign "$runs" status "${axes[@]}")
-grep -q pending <<< "$status" || fail "status shows no pending run after the kill: $status"
+grep -Eq '^triaxial: [0-9]+ done, 0 running, 0 failed, [1-9][0-9]* pending' <<< "$status" ||
+  fail "status shows no pending triaxial run after the kill: $status"
 campaign "$runs" -j2 triaxial "${axes[@]}" > "$work/second.log" 2>&1 || { cat "$work/second.log"; fail "the restarted campaign failed"; }
 for f in $done_runs; do
   [ "$(stat -c %Y.%y "$f")" = "${mtime[$f]}" ] || fail "$f was redone"
