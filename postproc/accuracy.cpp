@@ -525,15 +525,9 @@ std::string markdown(const AccuracyStudy& s) {
 } // namespace
 
 void write_accuracy(const AccuracyStudy& s, const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create '" + dir.string() + "': " + ec.message());
-  std::map<std::string, std::vector<Record>> tables;
-  std::map<std::string, std::vector<std::string>> headers;
-  const auto add = [&](const std::string& table, Record r) {
-    if (!headers.count(table)) headers[table] = names(r);
-    tables[table].push_back(std::move(r));
-  };
+  create_output_dir(dir);
+  TableSet tables;
+  const auto add = [&](const std::string& table, Record r) { tables.add(table, std::move(r)); };
   for (const KnobPoint& p : s.points) {
     add("accuracy", point_record(p));
     // The per-knob tables carry the state's floor beside each error, a flat line on a
@@ -561,15 +555,15 @@ void write_accuracy(const AccuracyStudy& s, const std::filesystem::path& dir) {
   json += "}";
   for (const char* name : {"accuracy", "envelopes", "recommended"}) {
     json += ",\n  " + json_string(name) + ": [";
-    const auto& rows = tables.count(name) ? tables.at(name) : std::vector<Record>{};
+    const auto& rows = tables.rows(name);
     for (std::size_t i = 0; i < rows.size(); ++i)
       json += std::string(i ? "," : "") + "\n    " + json_object(rows[i], 4);
     json += "\n  ]";
   }
   json += "\n}\n";
 
-  for (const auto& [name, rows] : tables)
-    write_atomically(dir / (name + ".csv"), csv_text(headers.at(name), rows));
+  for (const std::string& name : tables.table_names())
+    write_atomically(dir / (name + ".csv"), tables.csv(name));
   write_atomically(dir / "accuracy.md", markdown(s));
   write_atomically(dir / "accuracy.json", json);
 }

@@ -240,17 +240,9 @@ std::vector<std::string> campaign_files() {
 }
 
 void write_campaign(const Campaign& c, const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create '" + dir.string() + "': " + ec.message());
-
-  // Every table is built before the first file is written.
-  std::map<std::string, std::vector<Record>> tables;
-  std::map<std::string, std::vector<std::string>> headers;
-  const auto add = [&](const std::string& table, Record r) {
-    if (!headers.count(table)) headers[table] = names(r);
-    tables[table].push_back(std::move(r));
-  };
+  create_output_dir(dir);
+  TableSet tables; // every table is built before the first file is written
+  const auto add = [&](const std::string& table, Record r) { tables.add(table, std::move(r)); };
 
   for (const RunSummary& r : c.runs) add("peaks", run_record(r));
   for (const GroupResult& g : c.groups) {
@@ -368,11 +360,7 @@ void write_campaign(const Campaign& c, const std::filesystem::path& dir) {
       {"envelope_points",
        {"label", "run", "confinement_Pa", "sigma1_Pa", "sigma3_Pa", "s_Pa", "t_Pa", "residual_Pa",
         "fixed_phi_residual_Pa"}}};
-  for (const auto& [name, header] : empty_headers) {
-    if (headers.count(name) && headers[name] != header)
-      throw std::logic_error("table " + name + ": header out of step with its empty form");
-    headers.emplace(name, header);
-  }
+  for (const auto& [name, header] : empty_headers) tables.declare(name, header);
 
   std::string json = "{\n  \"format\": \"pendular-post campaign\",\n  \"format_version\": 1,\n";
   json += "  \"settings\": " +
@@ -395,7 +383,7 @@ void write_campaign(const Campaign& c, const std::filesystem::path& dir) {
     if (f == "campaign.json") continue;
     const std::string name = f.substr(0, f.size() - 4);
     json += "  " + json_string(name) + ": [";
-    const auto& rows = tables[name];
+    const auto& rows = tables.rows(name);
     for (std::size_t i = 0; i < rows.size(); ++i) json += (i ? ", " : "") + json_object(rows[i], 4);
     json += "],\n";
   }
@@ -407,7 +395,7 @@ void write_campaign(const Campaign& c, const std::filesystem::path& dir) {
   for (const std::string& f : files) {
     if (f == "campaign.json") continue;
     const std::string name = f.substr(0, f.size() - 4);
-    write_atomically(dir / f, csv_text(headers.at(name), tables[name]));
+    write_atomically(dir / f, tables.csv(name));
   }
   write_atomically(dir / "campaign.json", json);
 }

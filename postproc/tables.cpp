@@ -130,4 +130,39 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
                              "': " + ec.message());
 }
 
+void create_output_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create '" + dir.string() + "': " + ec.message());
+}
+
+void TableSet::add(const std::string& table, Record r) {
+  if (!headers_.count(table)) headers_[table] = names(r);
+  rows_[table].push_back(std::move(r));
+}
+
+void TableSet::declare(const std::string& table, std::vector<std::string> header) {
+  if (headers_.count(table) && headers_.at(table) != header)
+    throw std::logic_error("table " + table + ": header out of step with its declared form");
+  headers_.emplace(table, std::move(header));
+}
+
+const std::vector<Record>& TableSet::rows(const std::string& table) const {
+  static const std::vector<Record> none;
+  const auto it = rows_.find(table);
+  return it == rows_.end() ? none : it->second;
+}
+
+std::string TableSet::csv(const std::string& table) const {
+  const auto it = headers_.find(table);
+  if (it == headers_.end()) throw std::logic_error("table " + table + " has no header");
+  return csv_text(it->second, rows(table));
+}
+
+std::vector<std::string> TableSet::table_names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, header] : headers_) out.push_back(name);
+  return out;
+}
+
 } // namespace pendular::post

@@ -4,6 +4,7 @@
 // ordered list of named cells; NaN numbers are missing values (an empty CSV cell, JSON
 // null), as for the peak of a run that has none.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <variant>
@@ -38,5 +39,28 @@ std::string json_object(const Record& r, int indent = 0);
 /// Writes `text` to `path` through `path.part` and a rename; throws std::runtime_error
 /// naming the file when it cannot.
 void write_atomically(const std::filesystem::path& path, const std::string& text);
+
+/// Creates `dir` and its parents if missing; throws std::runtime_error naming it.
+void create_output_dir(const std::filesystem::path& dir);
+
+/// Named tables assembled row by row, all before the first file is written: a table's
+/// header is the names of its first record, or one declared for a table that may get no
+/// rows (a dry campaign has no wet tables).
+class TableSet {
+public:
+  void add(const std::string& table, Record r);
+  /// Throws std::logic_error if rows already added have another header.
+  void declare(const std::string& table, std::vector<std::string> header);
+  /// The rows of `table` (none for a declared or unknown one).
+  const std::vector<Record>& rows(const std::string& table) const;
+  /// The CSV text of `table` (csv_text); throws std::logic_error for a table never added
+  /// to nor declared.
+  std::string csv(const std::string& table) const;
+  std::vector<std::string> table_names() const; // sorted
+
+private:
+  std::map<std::string, std::vector<std::string>> headers_;
+  std::map<std::string, std::vector<Record>> rows_;
+};
 
 } // namespace pendular::post
