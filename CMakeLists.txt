@@ -18,6 +18,24 @@ option(PENDULAR_BUILD_RENDER "Build the headless renderer (VTK rendering, OSMesa
 option(PENDULAR_BUILD_BRIDGE "Build the liquid-bridge library and its CLI" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Neither flag changes a computed value: sqrt need not set errno, and floating-point
+# operations are taken not to trap (IEEE non-stop arithmetic, which the code assumes
+# anyway). Both are needed for the pair kernel's jump-free loop (engine/pair_lanes.hpp) to
+# become SIMD code: a quotient or square root formed on every lane then selected.
+add_compile_options(-fno-math-errno -fno-trapping-math)
+# No contraction of a·b + c into one fused multiply-add: every operation is rounded as
+# written, so a build for any instruction set gives the same bits as any other (checked:
+# SSE2 and AVX2 builds write identical run files), and results can be compared across
+# machines. Costs nothing measurable in the step.
+add_compile_options(-ffp-contract=off)
+# Instruction set: the machine that builds (the pair kernel runs 4 lanes with AVX2 against
+# 2 with the x86-64 baseline). For a cluster whose compute nodes differ from the build
+# host, configure with -DPENDULAR_ARCH=<the nodes' -march, e.g. znver3 or x86-64-v3>;
+# an empty value keeps the compiler's default (x86-64 baseline).
+set(PENDULAR_ARCH "native" CACHE STRING "-march value for the build (empty: compiler default)")
+if(PENDULAR_ARCH)
+  add_compile_options(-march=${PENDULAR_ARCH})
+endif()
 if(PENDULAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

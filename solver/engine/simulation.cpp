@@ -1,4 +1,5 @@
 #include "engine/simulation.hpp"
+#include "engine/pair_lanes.hpp"
 #include "engine/parallel.hpp"
 #include "engine/timestep.hpp"
 #include <algorithm>
@@ -51,12 +52,13 @@ void Simulation::step() {
 }
 
 // Hot kernel, over fixed blocks of particles (the pairs whose first sphere lies in the
-// block). Reads: positions, velocities, angular velocities, radii, masses, pair list, shear
-// history. Writes: normal force and shear history of the block's pairs; force and torque of
-// the block's particles: gravity, then every pair of the block in pair order, added to both
-// spheres when the second one lies in the block too, else written to the pair's cross line
-// (added in sum_walls_and_integrate); per-block slip dissipation and Σ|F| over touching
-// pairs, combined in block order.
+// block), in chunks of PairLanes::kLanes pairs: gather, evaluate on SIMD lanes, then add in
+// pair order. Reads: positions, velocities, angular velocities, radii, masses, pair list,
+// Kn, shear history. Writes: normal force and shear history of the block's pairs; force and
+// torque of the block's particles: gravity, then every pair of the block in pair order,
+// added to both spheres when the second one lies in the block too, else written to the
+// pair's cross line (added in sum_walls_and_integrate); per-block slip dissipation and Σ|F|
+// over touching pairs, combined in block order.
 template <bool Wet> void Simulation::compute_pair_forces() {
   const double alpha = contact_law.stiffness_ratio;
   const double mu = contact_law.friction_coefficient();
@@ -80,96 +82,111 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       force[p] = mass[p] * gravity;
       torque[p].setZero();
     }
+    PairLanes L; // on the thread's stack, 20 KB
     // Pairs are sorted by `first`: the first sphere's sums stay in registers (fi, ti)
     // while its pairs run, in the same order as in memory.
     std::uint32_t current = ~std::uint32_t(0);
     Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-    auto flush = [&] {
-      if (current != ~std::uint32_t(0)) {
-        force[current] = fi;
-        torque[current] = ti;
-      }
-    };
-    // The pair's force on both spheres, or on `first` and into the cross line.
-    auto add = [&](std::uint32_t, std::uint32_t j, const ContactStore::PairResult& r,
-                   ContactStore::PairResult* cross) {
-      fi -= r.force_on_second;
-      ti += r.arm_first * r.torque_per_arm;
-      if (cross) {
-        *cross = r;
-      } else {
-        force[j] += r.force_on_second;
-        torque[j] += r.arm_second * r.torque_per_arm;
-      }
-    };
     double block_slip = 0.0, block_force = 0.0;
     std::size_t slot = c.block_cross_offset[b]; // cross lines are in pair order
-    const std::size_t begin = c.block_pair_offset[b], end = c.block_pair_offset[b + 1];
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::uint32_t i = c.first[k], j = c.second[k];
-      if (i != current) {
-        flush();
-        current = i;
-        fi = force[i];
-        ti = torque[i];
-      }
-      ContactStore::PairResult* cross = j < p_end ? nullptr : &c.cross_result[slot++];
-      const Vec3 d = x[j] - x[i];
-      const double dist2 = d.squaredNorm();
-      const double reach = rad[i] + rad[j];
-      if (dist2 > reach * reach) { // not touching (Un = 0 counts as contact: U_creation = 0): no
-                                   // elastic force, and the shear is forgotten
-        if (c.normal_force[k] != 0.0) {
+    std::size_t k = c.block_pair_offset[b];
+    const std::size_t end = c.block_pair_offset[b + 1];
+    while (k < end) {
+      // Gather the next kLanes pairs that carry a force. A pair that does not (not touching,
+      // no meniscus that may hold it) adds nothing to any sum, so leaving it out keeps the
+      // order of every sum; its history is settled here.
+      std::size_t count = 0;
+      for (; k < end && count < PairLanes::kLanes; ++k) {
+        const std::uint32_t i = c.first[k], j = c.second[k];
+        const std::uint32_t line = j < p_end ? PairLanes::kNoLine : std::uint32_t(slot++);
+        const Vec3 d = x[j] - x[i];
+        const double reach = rad[i] + rad[j];
+        bool carries = !(d.squaredNorm() > reach * reach); // Un = 0 touches (U_creation = 0)
+        if constexpr (Wet) carries = carries || c.meniscus[k] || stretched;
+        // Every pair is copied into lane `count`, which only a carrying pair keeps: a dense
+        // packing's one-in-three non-touching pairs would mispredict a branch.
+        const std::size_t q = count;
+        count += carries;
+        L.pair[q] = std::uint32_t(k);
+        L.cross_line[q] = line;
+        L.dx[q] = d.x(), L.dy[q] = d.y(), L.dz[q] = d.z();
+        L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
+        L.vix[q] = v[i].x(), L.viy[q] = v[i].y(), L.viz[q] = v[i].z();
+        L.vjx[q] = v[j].x(), L.vjy[q] = v[j].y(), L.vjz[q] = v[j].z();
+        L.wix[q] = w[i].x(), L.wiy[q] = w[i].y(), L.wiz[q] = w[i].z();
+        L.wjx[q] = w[j].x(), L.wjy[q] = w[j].y(), L.wjz[q] = w[j].z();
+        const Vec3& t = c.friction[k].shear_force;
+        L.tx[q] = t.x(), L.ty[q] = t.y(), L.tz[q] = t.z();
+        L.kn[q] = c.normal_stiffness[k];
+        L.normal_force[q] = c.normal_force[k];
+        if (!carries && c.normal_force[k] != 0.0) { // just separated: the shear is forgotten
           c.normal_force[k] = 0.0;
           c.friction[k].shear_force.setZero();
         }
-        if constexpr (Wet) { // a stretched meniscus may hold the pair
-          if (c.meniscus[k] || stretched) {
-            const double dist = std::sqrt(dist2);
-            const double fcap =
-                physics::meniscus_force(*table, rad[i], rad[j], dist - reach, stretched,
-                                        c.meniscus[k], c.meniscus_profile[k]);
-            if (fcap > 0.0) { // attractive: j pulled towards i; arms non-zero: a force
-              add(i, j, {-(fcap / dist) * d, Vec3::Zero(), rad[i], rad[j]}, cross);
-              continue;
-            }
-          }
-        }
-        if (cross) cross->arm_first = 0.0; // no force on this pair
-        continue;
+        if (!carries && line != PairLanes::kNoLine) c.cross_result[line].arm_first = 0.0;
       }
-      const double dist = std::sqrt(dist2);
-      physics::PairGeometry g;
-      g.normal = d / dist;
-      g.separation = dist - reach;
-      g.radius_i = rad[i];
-      g.radius_j = rad[j];
-      // Contact point in the middle of the overlap.
-      const double arm_i = rad[i] + 0.5 * g.separation, arm_j = rad[j] + 0.5 * g.separation;
-      const Vec3 vi = v[i] + arm_i * w[i].cross(g.normal);
-      const Vec3 vj = v[j] - arm_j * w[j].cross(g.normal);
-      const Vec3 vrel = vj - vi;
-      g.relative_velocity_tangential = vrel - vrel.dot(g.normal) * g.normal;
-      g.spin_about_normal = 0.5 * (w[i] + w[j]).dot(g.normal);
-      const physics::ContactForce f =
-          physics::elastic_coulomb_force_kn(g, c.normal_stiffness[k], alpha, mu, dt, c.friction[k]);
-      ContactStore::PairResult out;
-      out.force_on_second = f.force_on_j;
-      if constexpr (Wet) // in contact the meniscus pulls with its Un = 0 force (eq. CapillaryForce)
-        out.force_on_second -=
-            physics::meniscus_force(*table, rad[i], rad[j], g.separation, stretched, c.meniscus[k],
-                                    c.meniscus_profile[k]) *
-            g.normal;
-      out.torque_per_arm = -g.normal.cross(c.friction[k].shear_force);
-      out.arm_first = arm_i;
-      out.arm_second = arm_j;
-      // A touching pair always reports a positive normal force, even at zero overlap.
-      c.normal_force[k] = std::max(f.normal_force, std::numeric_limits<double>::min());
-      block_slip += f.slip_dissipation;
-      block_force += out.force_on_second.norm();
-      add(i, j, out, cross);
+      L.evaluate(count, alpha, mu, dt);
+      // Add in pair order.
+      for (std::size_t q = 0; q < count; ++q) {
+        const std::size_t p = L.pair[q];
+        const std::uint32_t i = c.first[p], j = c.second[p];
+        c.friction[p].shear_force = Vec3(L.shear_x[q], L.shear_y[q], L.shear_z[q]);
+        c.normal_force[p] = L.normal_force[q];
+        if (i != current) {
+          if (current != ~std::uint32_t(0)) {
+            force[current] = fi;
+            torque[current] = ti;
+          }
+          current = i;
+          fi = force[i];
+          ti = torque[i];
+        }
+        ContactStore::PairResult* cross =
+            L.cross_line[q] == PairLanes::kNoLine ? nullptr : &c.cross_result[L.cross_line[q]];
+        ContactStore::PairResult r;
+        if (L.normal_force[q] > 0.0) { // touching
+          r = {Vec3(L.fx[q], L.fy[q], L.fz[q]), Vec3(L.torque_x[q], L.torque_y[q], L.torque_z[q]),
+               L.arm_i[q], L.arm_j[q]};
+          double norm = L.force_norm[q];
+          if constexpr (Wet) { // in contact the meniscus pulls with its Un = 0 force (eq.
+                               // CapillaryForce)
+            const Vec3 normal(L.nx[q], L.ny[q], L.nz[q]);
+            r.force_on_second -=
+                physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
+                                        stretched, c.meniscus[p], c.meniscus_profile[p]) *
+                normal;
+            norm = r.force_on_second.norm();
+          }
+          block_slip += L.slip[q];
+          block_force += norm;
+        } else {
+          double fcap = 0.0;
+          if constexpr (Wet) // a stretched meniscus may hold the pair
+            fcap =
+                physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
+                                        stretched, c.meniscus[p], c.meniscus_profile[p]);
+          if (!(fcap > 0.0)) { // no force on this pair
+            if (cross) cross->arm_first = 0.0;
+            continue;
+          }
+          // Attractive: j pulled towards i; arms non-zero: a force.
+          const Vec3 d(L.dx[q], L.dy[q], L.dz[q]);
+          r = {-(fcap / L.distance[q]) * d, Vec3::Zero(), rad[i], rad[j]};
+        }
+        fi -= r.force_on_second;
+        ti += r.arm_first * r.torque_per_arm;
+        if (cross) {
+          *cross = r;
+        } else {
+          force[j] += r.force_on_second;
+          torque[j] += r.arm_second * r.torque_per_arm;
+        }
+      }
     }
-    flush();
+    if (current != ~std::uint32_t(0)) {
+      force[current] = fi;
+      torque[current] = ti;
+    }
     slip[b] = block_slip;
     force_sum[b] = block_force;
   });
@@ -188,7 +205,9 @@ struct WallPartial {
 // Cundall's non-viscous local damping: each force component is reduced by λ·|F| against
 // the direction of motion, F_d = F·(1 − λ·sgn(F·v)), v estimated at t (mid-step + a·dt/2).
 inline double damp(double f, double v, double lambda) {
-  return f * (1.0 - lambda * ((f * v > 0.0) - (f * v < 0.0)));
+  const double fv = f * v;
+  const double sign = fv > 0.0 ? 1.0 : (fv < 0.0 ? -1.0 : 0.0); // selects, not int → double
+  return f * (1.0 - lambda * sign);
 }
 struct StepPartial {
   double damping_work = 0.0;
@@ -211,24 +230,37 @@ void Simulation::sum_walls_and_integrate() {
   const bool gravity = !engine.gravity.isZero(0.0); // chosen once, outside the loop
   std::vector<WallPartial> wall_partial(blocks);
   std::vector<StepPartial> step_partial(blocks);
-  const ContactStore& c = contacts;
-  Particles& P = particles;
+  const Vec3 g = engine.gravity;
+  // Raw pointers and local copies: a store through a Vec3 could otherwise alias the
+  // vectors' own pointers and the partials, and every one would be reloaded per sphere.
+  Vec3* force = particles.force.data();
+  Vec3* torque = particles.torque.data();
+  Vec3* velocity = particles.velocity.data();
+  Vec3* spin = particles.angular_velocity.data();
+  Vec3* position = particles.position.data();
+  const double* radius = particles.radius.data();
+  const double* mass = particles.mass.data();
+  const double* inertia = particles.inertia.data();
+  const std::uint32_t* cross_offset = contacts.cross_offset.data();
+  const std::uint32_t* cross_slot = contacts.cross_slot.data();
+  const ContactStore::PairResult* cross = contacts.cross_result.data();
+  const std::array<double, 3> lower = walls.lower, upper = walls.upper;
   parallel::for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    WallPartial& wp = wall_partial[b];
-    StepPartial& sp = step_partial[b];
+    WallPartial wp;
+    StepPartial sp;
     for (std::size_t p = begin; p < end; ++p) {
-      Vec3 f = P.force[p], t = P.torque[p];
-      for (std::uint32_t e = c.cross_offset[p]; e < c.cross_offset[p + 1]; ++e) {
-        const ContactStore::PairResult& r = c.cross_result[c.cross_slot[e]];
+      Vec3 f = force[p], t = torque[p];
+      for (std::uint32_t e = cross_offset[p]; e < cross_offset[p + 1]; ++e) {
+        const ContactStore::PairResult& r = cross[cross_slot[e]];
         if (r.arm_first == 0.0) continue; // no force on this pair
         f += r.force_on_second;
         t += r.arm_second * r.torque_per_arm;
       }
-      const Vec3& xp = P.position[p];
-      const double rp = P.radius[p];
+      const Vec3 xp = position[p];
+      const double rp = radius[p];
       for (int a = 0; a < 3; ++a) {
         // Wall = infinite-radius limit of the normal law; frictionless, so no torque.
-        const double un_lo = (xp[a] - walls.lower[a]) - rp;
+        const double un_lo = (xp[a] - lower[a]) - rp;
         if (un_lo < 0.0) {
           const double kw = physics::wall_normal_stiffness(young, rp);
           f[a] += -kw * un_lo;
@@ -236,7 +268,7 @@ void Simulation::sum_walls_and_integrate() {
           wp.lower_stiffness[a] += kw;
           ++wp.lower_contacts[a];
         }
-        const double un_hi = (walls.upper[a] - xp[a]) - rp;
+        const double un_hi = (upper[a] - xp[a]) - rp;
         if (un_hi < 0.0) {
           const double kw = physics::wall_normal_stiffness(young, rp);
           f[a] -= -kw * un_hi;
@@ -245,13 +277,12 @@ void Simulation::sum_walls_and_integrate() {
           ++wp.upper_contacts[a];
         }
       }
-      P.force[p] = f;
-      P.torque[p] = t;
+      force[p] = f;
+      torque[p] = t;
 
       // Integration.
-      const double dt_m = dt / P.mass[p], dt_i = dt / P.inertia[p];
-      Vec3& v = P.velocity[p];
-      Vec3& w = P.angular_velocity[p];
+      const double dt_m = dt / mass[p], dt_i = dt / inertia[p];
+      const Vec3 v = velocity[p], w = spin[p];
       Vec3 fd, td;
       for (int a = 0; a < 3; ++a) {
         fd[a] = damp(f[a], v[a] + 0.5 * dt_m * f[a], lambda);
@@ -261,15 +292,18 @@ void Simulation::sum_walls_and_integrate() {
       const Vec3 w_new = w + dt_i * td;
       sp.damping_work +=
           0.5 * dt * ((f - fd).dot(v + v_new) + (t - td).dot(w + w_new)); // at mid-step velocity
-      if (gravity) sp.gravity_work += P.mass[p] * engine.gravity.dot(v_new) * dt;
-      v = v_new;
-      w = w_new;
-      Vec3& x = P.position[p];
-      x += dt * v_new;
+      if (gravity) sp.gravity_work += mass[p] * g.dot(v_new) * dt;
+      velocity[p] = v_new;
+      spin[p] = w_new;
+      const Vec3 x_new = xp + dt * v_new;
+      position[p] = x_new;
       // NaN and Inf propagate through the sum: one test per sphere.
-      if (!std::isfinite(x.sum() + v_new.sum() + w_new.sum()) && sp.first_bad == ~std::size_t(0))
+      if (!std::isfinite(x_new.sum() + v_new.sum() + w_new.sum()) &&
+          sp.first_bad == ~std::size_t(0))
         sp.first_bad = p;
     }
+    wall_partial[b] = wp;
+    step_partial[b] = sp;
   });
   walls.lower_force = walls.upper_force = walls.lower_stiffness = walls.upper_stiffness = {};
   walls.lower_contacts = walls.upper_contacts = {};
@@ -290,6 +324,7 @@ void Simulation::sum_walls_and_integrate() {
     bad = std::min(bad, sp.first_bad);
   }
   if (bad != ~std::size_t(0)) {
+    const Particles& P = particles;
     std::ostringstream msg;
     msg.precision(6);
     const char* what = !P.force[bad].allFinite()              ? "force"

@@ -60,6 +60,52 @@ struct ContactForce {
   double slip_dissipation; // J dissipated by Coulomb slip during this step
 };
 
+/// The law on plain components for one overlapping pair (Un ≤ 0), written without jumps
+/// (every branch of the law is a select) so that the DEM step evaluates it on SIMD lanes
+/// over a chunk of pairs (engine/pair_lanes.hpp). Inputs: unit normal n (i to j), Un, the
+/// tangential relative velocity vt, the spin about the normal, kn, α, tan φc, dt; in/out: the
+/// shear force (t_x, t_y, t_z) on j. Outputs: the elastic normal magnitude and the slip
+/// dissipation. Operations and their order are those of the Vec3 form below, so both give
+/// the same bits.
+inline void elastic_coulomb_lane(double nx, double ny, double nz, double separation, double vtx,
+                                 double vty, double vtz, double spin, double kn,
+                                 double stiffness_ratio, double friction_coefficient, double dt,
+                                 double& tx, double& ty, double& tz, double& normal_force,
+                                 double& slip_dissipation) {
+  const double kt = stiffness_ratio * kn;
+  const double fn = -kn * separation; // eq. Kn, repulsive magnitude
+
+  // Carry the shear force into the current contact plane: remove its normal component
+  // (the plane turned with the pair) keeping its length, then twist it with the pair by
+  // ω_n·dt about n. A zero force stays zero (no rotation, no division).
+  const double len2 = (tx * tx + ty * ty) + tz * tz;
+  const double along = (tx * nx + ty * ny) + tz * nz;
+  const double px = tx - along * nx, py = ty - along * ny, pz = tz - along * nz;
+  const double l2 = (px * px + py * py) + pz * pz;
+  const double length_kept = std::sqrt(len2 / l2); // every quotient is formed, then selected
+  const double keep = l2 > 0.0 ? length_kept : 1.0;
+  const double qx = px * keep, qy = py * keep, qz = pz * keep;
+  const double twist = spin * dt;
+  const double cx = ny * qz - nz * qy, cy = nz * qx - nx * qz, cz = nx * qy - ny * qx;
+  const bool carried = len2 > 0.0;
+  const double ktdt = kt * dt; // eq. Kt: dFt = −Kt·dUt
+  double sx = (carried ? qx + cx * twist : tx) - ktdt * vtx;
+  double sy = (carried ? qy + cy * twist : ty) - ktdt * vty;
+  double sz = (carried ? qz + cz * twist : tz) - ktdt * vtz;
+
+  const double ft_max = friction_coefficient * fn; // Coulomb limit on the elastic part
+  const double ft_len = std::sqrt((sx * sx + sy * sy) + sz * sz);
+  const bool slips = ft_len > ft_max;
+  const double slipped = ft_max * (ft_len - ft_max) / kt; // slip length · limit force
+  slip_dissipation = slips & (kt > 0.0) ? slipped : 0.0;
+  const double ratio = ft_max / ft_len;
+  const double cut = ft_len > 0.0 ? ratio : 0.0;
+  tx = slips ? sx * cut : sx;
+  ty = slips ? sy * cut : sy;
+  tz = slips ? sz * cut : sz;
+  normal_force = fn;
+}
+
 /// Evaluates the law for an overlapping pair (Un ≤ 0) over one step of length dt, with the
 /// pair's normal stiffness kn = normal_stiffness(E, Ri, Rj) given (the DEM step keeps it per
 /// pair, computed once per neighbour list). Reads: geometry, params; writes: history (shear
@@ -67,30 +113,15 @@ struct ContactForce {
 inline ContactForce elastic_coulomb_force_kn(const PairGeometry& g, double kn,
                                              double stiffness_ratio, double friction_coefficient,
                                              double dt, FrictionHistory& history) {
-  const double kt = stiffness_ratio * kn;
-  const double fn = -kn * g.separation; // eq. Kn, repulsive magnitude
-
-  // Carry the shear force into the current contact plane: remove its normal component
-  // (the plane turned with the pair) keeping its length, then twist it with the pair.
-  Vec3 ft = history.shear_force;
-  const double len2 = ft.squaredNorm();
-  if (len2 > 0.0) {
-    ft -= ft.dot(g.normal) * g.normal;
-    const double l2 = ft.squaredNorm();
-    if (l2 > 0.0) ft *= std::sqrt(len2 / l2);
-    ft += g.normal.cross(ft) * (g.spin_about_normal * dt); // rotation by ω_n·dt about n
-  }
-  ft -= kt * dt * g.relative_velocity_tangential; // eq. Kt: dFt = −Kt·dUt
-
-  double dissipation = 0.0;
-  const double ft_max = friction_coefficient * fn; // Coulomb limit on the elastic part
-  const double ft_len = ft.norm();
-  if (ft_len > ft_max) {
-    if (kt > 0.0) dissipation = ft_max * (ft_len - ft_max) / kt; // slip length · limit force
-    ft *= (ft_len > 0.0 ? ft_max / ft_len : 0.0);
-  }
-  history.shear_force = ft;
-  return {fn * g.normal + ft, fn, dissipation};
+  Vec3& ft = history.shear_force;
+  ContactForce out;
+  elastic_coulomb_lane(g.normal.x(), g.normal.y(), g.normal.z(), g.separation,
+                       g.relative_velocity_tangential.x(), g.relative_velocity_tangential.y(),
+                       g.relative_velocity_tangential.z(), g.spin_about_normal, kn, stiffness_ratio,
+                       friction_coefficient, dt, ft.x(), ft.y(), ft.z(), out.normal_force,
+                       out.slip_dissipation);
+  for (int a = 0; a < 3; ++a) out.force_on_j[a] = out.normal_force * g.normal[a] + ft[a];
+  return out;
 }
 
 /// The same with Kn from the radii (eq. E).

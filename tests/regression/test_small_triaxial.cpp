@@ -1,13 +1,17 @@
 // Golden results of the full loading program (generate, compact at 1°, friction 30°,
-// triaxial at 10 kPa) on 500 spheres, two seeds.
+// triaxial at 10 kPa) on 500 spheres.
 //
-// Recorded 2026-12-13 with this code (seeds 1 and 2; seeds 1–4 measured to size the
-// tolerances). DEM is chaotic: a round-off change (compiler, flags) moves a single
-// sample by about its seed-to-seed scatter, so each tolerance is 3 standard deviations
-// of the seed scatter of a two-seed mean (σ/√2), measured over seeds 1–4:
-//   porosity after compaction: σ = 0.0026 → ±0.0055
-//   peak deviator (5-sample moving average): σ = 980 Pa → ±2,100 Pa
-//   friction angle at peak, sin Φ = (σ1−σ3)/(σ1+σ3): σ = 0.85° → ±1.8°
+// DEM is chaotic: a round-off change (compiler, flags, an equivalent rewrite of a formula)
+// moves a single sample by about its seed-to-seed scatter, so the reference is the
+// population of seeds, not one run. Measured 2026-12-17 over seeds 1–32
+// (tests/regression/seed_scatter.py build/solver/pendular-solve 1 32):
+//   porosity after compaction               mean 0.42492, σ 0.00270
+//   peak deviator (5-row moving average)    mean 18,029 Pa, σ 1,391 Pa
+//   friction angle at peak, sin Φ = (σ1−σ3)/(σ1+σ3)   mean 28.23°, σ 1.24°
+// The test runs 8 other seeds (101–108) and compares their mean with that reference: the
+// difference of an 8-seed mean and a 32-seed mean has σ·√(1/8 + 1/32) = 0.395·σ, and each
+// tolerance is 3 times that (porosity ±0.0032, q_peak ±1,650 Pa, Φ ±1.47°): a change of
+// the physics that moves the mean friction angle by 1.5° or the mean peak by 9% fails.
 // The friction angle also sits near the paper's ≈28° (dry, 10,000 spheres).
 #include "app/run_command.hpp"
 #include "runfile/run_reader.hpp"
@@ -67,10 +71,16 @@ Golden run(int seed) {
 } // namespace
 
 TEST(Regression, SmallDryTriaxialMatchesRecordedValues) {
-  const Golden a = run(1), b = run(2);
-  const Golden mean{(a.porosity + b.porosity) / 2, (a.q_peak + b.q_peak) / 2,
-                    (a.phi_deg + b.phi_deg) / 2};
-  EXPECT_NEAR(mean.porosity, 0.4226, 0.0055);
-  EXPECT_NEAR(mean.q_peak, 18937, 2100);
-  EXPECT_NEAR(mean.phi_deg, 29.09, 1.8);
+  constexpr int kFirstSeed = 101, kSeeds = 8;
+  Golden mean{};
+  for (int seed = kFirstSeed; seed < kFirstSeed + kSeeds; ++seed) {
+    const Golden g = run(seed);
+    mean.porosity += g.porosity / kSeeds;
+    mean.q_peak += g.q_peak / kSeeds;
+    mean.phi_deg += g.phi_deg / kSeeds;
+  }
+  const double spread = 3.0 * std::sqrt(1.0 / kSeeds + 1.0 / 32.0); // in units of σ
+  EXPECT_NEAR(mean.porosity, 0.42492, spread * 0.00270);
+  EXPECT_NEAR(mean.q_peak, 18029, spread * 1391);
+  EXPECT_NEAR(mean.phi_deg, 28.23, spread * 1.24);
 }

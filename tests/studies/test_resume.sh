@@ -29,7 +29,9 @@ done_runs=$(find "$runs" -name run.h5 | sort)
 declare -A mtime
 for f in $done_runs; do mtime[$f]=$(stat -c %Y.%y "$f"); done
 
-status=$(campaign "$runs" status "${axes[@]}")
+# The kill may land after make started the next run: its fresh run.h5.part would read as
+# running for RUNNING_MINUTES; with 0 every leftover part file reads as interrupted.
+status=$(RUNNING_MINUTES=0 campaign "$runs" status "${axes[@]}")
 grep -Eq '^triaxial: [0-9]+ done, 0 running, 0 failed, [1-9][0-9]* pending' <<< "$status" ||
   fail "status shows no pending triaxial run after the kill: $status"
 campaign "$runs" -j2 triaxial "${axes[@]}" > "$work/second.log" 2>&1 || { cat "$work/second.log"; fail "the restarted campaign failed"; }

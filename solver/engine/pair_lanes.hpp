@@ -1,0 +1,107 @@
+#pragma once
+// The pair loop's structure-of-arrays chunk. The step runs over its pairs in chunks of
+// kLanes pairs that carry a force: a scalar gather skips the others (settling their
+// history) and copies what the contact law needs into the chunk's columns, one jump-free
+// loop evaluates contact kinematics and the law on every lane at once (SIMD), and a scalar
+// pass adds the results to the spheres in pair order (engine/simulation.cpp). Lanes that
+// do not touch (a meniscus holding a pair apart) are evaluated too and their elastic
+// results dropped by a select.
+//
+// Every lane does the operations of the scalar law (physics/elastic_coulomb.hpp) in the
+// same order, so the chunked step gives the same bits as a pair-by-pair one.
+#include "physics/elastic_coulomb.hpp"
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+namespace pendular {
+
+struct PairLanes {
+  static constexpr std::size_t kLanes = 64;
+
+  // Gathered per pair (i = first, j = second).
+  alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes]; // x_j − x_i, m
+  alignas(64) double radius_i[kLanes], radius_j[kLanes];
+  alignas(64) double vix[kLanes], viy[kLanes], viz[kLanes]; // m/s
+  alignas(64) double vjx[kLanes], vjy[kLanes], vjz[kLanes];
+  alignas(64) double wix[kLanes], wiy[kLanes], wiz[kLanes]; // rad/s
+  alignas(64) double wjx[kLanes], wjy[kLanes], wjz[kLanes];
+  alignas(64) double tx[kLanes], ty[kLanes], tz[kLanes]; // shear force history on j, N
+  alignas(64) double kn[kLanes];                         // eq. E, N/m
+  // In: the elastic normal force of the last evaluation (0: was not touching). Out: the
+  // new one, 0 when not touching, else at least the smallest positive double (a touching
+  // pair reports a positive normal force even at zero overlap).
+  alignas(64) double normal_force[kLanes];
+  std::uint32_t pair[kLanes];       // index in the contact store
+  std::uint32_t cross_line[kLanes]; // line in ContactStore::cross_result, or kNoLine
+  static constexpr std::uint32_t kNoLine = ~std::uint32_t(0);
+
+  // Results per pair.
+  // New shear force on j: zero for pairs that just separated, the history for other
+  // non-touching pairs (already empty).
+  alignas(64) double shear_x[kLanes], shear_y[kLanes], shear_z[kLanes];
+  alignas(64) double nx[kLanes], ny[kLanes], nz[kLanes];                   // unit normal i → j
+  alignas(64) double distance[kLanes];                                     // m
+  alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes];                   // contact force on j, N
+  alignas(64) double torque_x[kLanes], torque_y[kLanes], torque_z[kLanes]; // −(n × Ft)
+  alignas(64) double arm_i[kLanes], arm_j[kLanes]; // centre to contact point, m
+  alignas(64) double slip[kLanes];                 // J, this step
+  alignas(64) double force_norm[kLanes];           // |contact force|, N
+
+  /// Contact kinematics and the elastic-Coulomb law (eqs. Kn, Kt, E) on lanes [0, count).
+  /// Reads the gathered columns; writes the results and normal_force.
+  void evaluate(std::size_t count, double stiffness_ratio, double friction_coefficient, double dt) {
+#pragma omp simd
+    for (std::size_t q = 0; q < count; ++q) {
+      const double dist2 = (dx[q] * dx[q] + dy[q] * dy[q]) + dz[q] * dz[q];
+      const double reach = radius_i[q] + radius_j[q];
+      // Un = 0 counts as contact (U_creation = 0).
+      const bool touch = !(dist2 > reach * reach);
+      const double dist = std::sqrt(dist2);
+      const double ux = dx[q] / dist, uy = dy[q] / dist, uz = dz[q] / dist;
+      const double un = dist - reach;
+      // Contact point in the middle of the overlap.
+      const double ai = radius_i[q] + 0.5 * un, aj = radius_j[q] + 0.5 * un;
+      // Velocities of the two contact points: v + arm·(ω × n) on i, v − arm·(ω × n) on j.
+      const double vcix = vix[q] + ai * (wiy[q] * uz - wiz[q] * uy);
+      const double vciy = viy[q] + ai * (wiz[q] * ux - wix[q] * uz);
+      const double vciz = viz[q] + ai * (wix[q] * uy - wiy[q] * ux);
+      const double vcjx = vjx[q] - aj * (wjy[q] * uz - wjz[q] * uy);
+      const double vcjy = vjy[q] - aj * (wjz[q] * ux - wjx[q] * uz);
+      const double vcjz = vjz[q] - aj * (wjx[q] * uy - wjy[q] * ux);
+      const double rx = vcjx - vcix, ry = vcjy - vciy, rz = vcjz - vciz;
+      const double rn = (rx * ux + ry * uy) + rz * uz;
+      const double vtx = rx - rn * ux, vty = ry - rn * uy, vtz = rz - rn * uz;
+      const double spin =
+          0.5 * (((wix[q] + wjx[q]) * ux + (wiy[q] + wjy[q]) * uy) + (wiz[q] + wjz[q]) * uz);
+      double sx = tx[q], sy = ty[q], sz = tz[q], fn, dissipation;
+      physics::elastic_coulomb_lane(ux, uy, uz, un, vtx, vty, vtz, spin, kn[q], stiffness_ratio,
+                                    friction_coefficient, dt, sx, sy, sz, fn, dissipation);
+      // Not touching: no elastic force, and the shear is forgotten.
+      const bool separated = normal_force[q] != 0.0;
+      shear_x[q] = touch ? sx : (separated ? 0.0 : tx[q]);
+      shear_y[q] = touch ? sy : (separated ? 0.0 : ty[q]);
+      shear_z[q] = touch ? sz : (separated ? 0.0 : tz[q]);
+      normal_force[q] = touch ? std::max(fn, std::numeric_limits<double>::min()) : 0.0;
+      nx[q] = ux;
+      ny[q] = uy;
+      nz[q] = uz;
+      distance[q] = dist;
+      const double gx = fn * ux + sx, gy = fn * uy + sy, gz = fn * uz + sz;
+      fx[q] = gx;
+      fy[q] = gy;
+      fz[q] = gz;
+      torque_x[q] = -(uy * sz - uz * sy);
+      torque_y[q] = -(uz * sx - ux * sz);
+      torque_z[q] = -(ux * sy - uy * sx);
+      arm_i[q] = ai;
+      arm_j[q] = aj;
+      slip[q] = touch ? dissipation : 0.0;
+      force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
+    }
+  }
+};
+
+} // namespace pendular
