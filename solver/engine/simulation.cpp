@@ -279,28 +279,44 @@ void Simulation::sum_walls_and_integrate() {
       }
       force[p] = f;
       torque[p] = t;
+    }
 
-      // Integration.
-      const double dt_m = dt / mass[p], dt_i = dt / inertia[p];
-      const Vec3 v = velocity[p], w = spin[p];
-      Vec3 fd, td;
-      for (int a = 0; a < 3; ++a) {
-        fd[a] = damp(f[a], v[a] + 0.5 * dt_m * f[a], lambda);
-        td[a] = damp(t[a], w[a] + 0.5 * dt_i * t[a], lambda);
-      }
-      const Vec3 v_new = v + dt_m * fd;
-      const Vec3 w_new = w + dt_i * td;
-      sp.damping_work +=
-          0.5 * dt * ((f - fd).dot(v + v_new) + (t - td).dot(w + w_new)); // at mid-step velocity
-      if (gravity) sp.gravity_work += mass[p] * g.dot(v_new) * dt;
-      velocity[p] = v_new;
-      spin[p] = w_new;
-      const Vec3 x_new = xp + dt * v_new;
-      position[p] = x_new;
+    // Integration, on the block's components as flat arrays (x, y, z of every sphere in
+    // turn): one jump-free SIMD loop; then the per-sphere tallies in sphere order.
+    const std::size_t m = end - begin, components = 3 * m;
+    alignas(64) double step_m[3 * parallel::kBlock], step_i[3 * parallel::kBlock];
+    alignas(64) double work_f[3 * parallel::kBlock], work_t[3 * parallel::kBlock];
+    for (std::size_t p = 0; p < m; ++p) {
+      const double dt_m = dt / mass[begin + p], dt_i = dt / inertia[begin + p];
+      for (int a = 0; a < 3; ++a) step_m[3 * p + a] = dt_m, step_i[3 * p + a] = dt_i;
+    }
+    double* F = force[begin].data();
+    double* T = torque[begin].data();
+    double* V = velocity[begin].data();
+    double* W = spin[begin].data();
+    double* X = position[begin].data();
+#pragma omp simd
+    for (std::size_t e = 0; e < components; ++e) {
+      const double f = F[e], t = T[e], v = V[e], w = W[e];
+      const double fd = damp(f, v + 0.5 * step_m[e] * f, lambda);
+      const double td = damp(t, w + 0.5 * step_i[e] * t, lambda);
+      const double v_new = v + step_m[e] * fd, w_new = w + step_i[e] * td;
+      work_f[e] = (f - fd) * (v + v_new); // damping work terms at mid-step velocity
+      work_t[e] = (t - td) * (w + w_new);
+      V[e] = v_new;
+      W[e] = w_new;
+      X[e] = X[e] + dt * v_new;
+    }
+    for (std::size_t p = 0; p < m; ++p) {
+      const double* wf = work_f + 3 * p;
+      const double* wt = work_t + 3 * p;
+      sp.damping_work += 0.5 * dt * (((wf[0] + wf[1]) + wf[2]) + ((wt[0] + wt[1]) + wt[2]));
+      const Vec3& v_new = velocity[begin + p];
+      if (gravity) sp.gravity_work += mass[begin + p] * g.dot(v_new) * dt;
       // NaN and Inf propagate through the sum: one test per sphere.
-      if (!std::isfinite(x_new.sum() + v_new.sum() + w_new.sum()) &&
+      if (!std::isfinite(position[begin + p].sum() + v_new.sum() + spin[begin + p].sum()) &&
           sp.first_bad == ~std::size_t(0))
-        sp.first_bad = p;
+        sp.first_bad = begin + p;
     }
     wall_partial[b] = wp;
     step_partial[b] = sp;
