@@ -63,14 +63,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
   const double alpha = contact_law.stiffness_ratio;
   const double mu = contact_law.friction_coefficient();
   const double dt = timestep;
-  const Vec3* x = particles.position.data();
-  const Vec3* v = particles.velocity.data();
-  const Vec3* w = particles.angular_velocity.data();
-  const double* rad = particles.radius.data();
-  const double* mass = particles.mass.data();
   const Vec3 gravity = engine.gravity;
-  Vec3* force = particles.force.data();
-  Vec3* torque = particles.torque.data();
   ContactStore& c = contacts;
   const bridge::CapillaryTable* table = capillary.get();
   const bool stretched = form_stretched_menisci_;
@@ -78,6 +71,24 @@ template <bool Wet> void Simulation::compute_pair_forces() {
   const std::size_t blocks = (n + parallel::kBlock - 1) / parallel::kBlock;
   std::vector<double> slip(blocks, 0.0), force_sum(blocks, 0.0);
   parallel::for_each_block(n, [&](std::size_t b, std::size_t p_begin, std::size_t p_end) {
+    // Every array through a pointer local to the thread: Eigen's vector stores may alias
+    // anything, so a pointer read through the closure or a std::vector would be reloaded
+    // after each of them.
+    const Vec3* const x = particles.position.data();
+    const Vec3* const v = particles.velocity.data();
+    const Vec3* const w = particles.angular_velocity.data();
+    const double* const rad = particles.radius.data();
+    const double* const mass = particles.mass.data();
+    Vec3* const force = particles.force.data();
+    Vec3* const torque = particles.torque.data();
+    const std::uint32_t* const first = c.first.data();
+    const std::uint32_t* const second = c.second.data();
+    physics::FrictionHistory* const friction = c.friction.data();
+    double* const normal_force = c.normal_force.data();
+    const double* const normal_stiffness = c.normal_stiffness.data();
+    ContactStore::PairResult* const cross_result = c.cross_result.data();
+    std::uint8_t* const meniscus = c.meniscus.data();
+    bridge::MeniscusProfile* const meniscus_profile = c.meniscus_profile.data();
     for (std::size_t p = p_begin; p < p_end; ++p) {
       force[p] = mass[p] * gravity;
       torque[p].setZero();
@@ -97,12 +108,12 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       // order of every sum; its history is settled here.
       std::size_t count = 0;
       for (; k < end && count < PairLanes::kLanes; ++k) {
-        const std::uint32_t i = c.first[k], j = c.second[k];
+        const std::uint32_t i = first[k], j = second[k];
         const std::uint32_t line = j < p_end ? PairLanes::kNoLine : std::uint32_t(slot++);
         const Vec3 d = x[j] - x[i];
         const double reach = rad[i] + rad[j];
         bool carries = !(d.squaredNorm() > reach * reach); // Un = 0 touches (U_creation = 0)
-        if constexpr (Wet) carries = carries || c.meniscus[k] || stretched;
+        if constexpr (Wet) carries = carries || meniscus[k] || stretched;
         // Every pair is copied into lane `count`, which only a carrying pair keeps: a dense
         // packing's one-in-three non-touching pairs would mispredict a branch.
         const std::size_t q = count;
@@ -115,23 +126,23 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         L.vjx[q] = v[j].x(), L.vjy[q] = v[j].y(), L.vjz[q] = v[j].z();
         L.wix[q] = w[i].x(), L.wiy[q] = w[i].y(), L.wiz[q] = w[i].z();
         L.wjx[q] = w[j].x(), L.wjy[q] = w[j].y(), L.wjz[q] = w[j].z();
-        const Vec3& t = c.friction[k].shear_force;
+        const Vec3& t = friction[k].shear_force;
         L.tx[q] = t.x(), L.ty[q] = t.y(), L.tz[q] = t.z();
-        L.kn[q] = c.normal_stiffness[k];
-        L.normal_force[q] = c.normal_force[k];
-        if (!carries && c.normal_force[k] != 0.0) { // just separated: the shear is forgotten
-          c.normal_force[k] = 0.0;
-          c.friction[k].shear_force.setZero();
+        L.kn[q] = normal_stiffness[k];
+        L.normal_force[q] = normal_force[k];
+        if (!carries && normal_force[k] != 0.0) { // just separated: the shear is forgotten
+          normal_force[k] = 0.0;
+          friction[k].shear_force.setZero();
         }
-        if (!carries && line != PairLanes::kNoLine) c.cross_result[line].arm_first = 0.0;
+        if (!carries && line != PairLanes::kNoLine) cross_result[line].arm_first = 0.0;
       }
       L.evaluate(count, alpha, mu, dt);
       // Add in pair order.
       for (std::size_t q = 0; q < count; ++q) {
         const std::size_t p = L.pair[q];
-        const std::uint32_t i = c.first[p], j = c.second[p];
-        c.friction[p].shear_force = Vec3(L.shear_x[q], L.shear_y[q], L.shear_z[q]);
-        c.normal_force[p] = L.normal_force[q];
+        const std::uint32_t i = first[p], j = second[p];
+        friction[p].shear_force = Vec3(L.shear_x[q], L.shear_y[q], L.shear_z[q]);
+        normal_force[p] = L.normal_force[q];
         if (i != current) {
           if (current != ~std::uint32_t(0)) {
             force[current] = fi;
@@ -142,7 +153,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
           ti = torque[i];
         }
         ContactStore::PairResult* cross =
-            L.cross_line[q] == PairLanes::kNoLine ? nullptr : &c.cross_result[L.cross_line[q]];
+            L.cross_line[q] == PairLanes::kNoLine ? nullptr : &cross_result[L.cross_line[q]];
         ContactStore::PairResult r;
         if (L.normal_force[q] > 0.0) { // touching
           r = {Vec3(L.fx[q], L.fy[q], L.fz[q]), Vec3(L.torque_x[q], L.torque_y[q], L.torque_z[q]),
@@ -153,7 +164,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
             const Vec3 normal(L.nx[q], L.ny[q], L.nz[q]);
             r.force_on_second -=
                 physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
-                                        stretched, c.meniscus[p], c.meniscus_profile[p]) *
+                                        stretched, meniscus[p], meniscus_profile[p]) *
                 normal;
             norm = r.force_on_second.norm();
           }
@@ -164,7 +175,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
           if constexpr (Wet) // a stretched meniscus may hold the pair
             fcap =
                 physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
-                                        stretched, c.meniscus[p], c.meniscus_profile[p]);
+                                        stretched, meniscus[p], meniscus_profile[p]);
           if (!(fcap > 0.0)) { // no force on this pair
             if (cross) cross->arm_first = 0.0;
             continue;
