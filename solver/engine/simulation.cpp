@@ -114,27 +114,32 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         const double reach = rad[i] + rad[j];
         bool carries = !(d.squaredNorm() > reach * reach); // Un = 0 touches (U_creation = 0)
         if constexpr (Wet) carries = carries || meniscus[k] || stretched;
-        // Every pair is copied into lane `count`, which only a carrying pair keeps: a dense
-        // packing's one-in-three non-touching pairs would mispredict a branch.
+        // Every pair's geometry goes into lane `count`, which only a carrying pair keeps: a
+        // dense packing's one-in-three non-touching pairs would mispredict a branch.
         const std::size_t q = count;
         count += carries;
         L.pair[q] = std::uint32_t(k);
         L.cross_line[q] = line;
         L.dx[q] = d.x(), L.dy[q] = d.y(), L.dz[q] = d.z();
         L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
-        L.vix[q] = v[i].x(), L.viy[q] = v[i].y(), L.viz[q] = v[i].z();
-        L.vjx[q] = v[j].x(), L.vjy[q] = v[j].y(), L.vjz[q] = v[j].z();
-        L.wix[q] = w[i].x(), L.wiy[q] = w[i].y(), L.wiz[q] = w[i].z();
-        L.wjx[q] = w[j].x(), L.wjy[q] = w[j].y(), L.wjz[q] = w[j].z();
-        const Vec3& t = friction[k].shear_force;
-        L.tx[q] = t.x(), L.ty[q] = t.y(), L.tz[q] = t.z();
-        L.kn[q] = normal_stiffness[k];
-        L.normal_force[q] = normal_force[k];
         if (!carries && normal_force[k] != 0.0) { // just separated: the shear is forgotten
           normal_force[k] = 0.0;
           friction[k].shear_force.setZero();
         }
         if (!carries && line != PairLanes::kNoLine) cross_result[line].arm_first = 0.0;
+      }
+      // The kept lanes' motion and history.
+      for (std::size_t q = 0; q < count; ++q) {
+        const std::size_t p = L.pair[q];
+        const std::uint32_t i = first[p], j = second[p];
+        L.vix[q] = v[i].x(), L.viy[q] = v[i].y(), L.viz[q] = v[i].z();
+        L.vjx[q] = v[j].x(), L.vjy[q] = v[j].y(), L.vjz[q] = v[j].z();
+        L.wix[q] = w[i].x(), L.wiy[q] = w[i].y(), L.wiz[q] = w[i].z();
+        L.wjx[q] = w[j].x(), L.wjy[q] = w[j].y(), L.wjz[q] = w[j].z();
+        const Vec3& t = friction[p].shear_force;
+        L.tx[q] = t.x(), L.ty[q] = t.y(), L.tz[q] = t.z();
+        L.kn[q] = normal_stiffness[p];
+        L.normal_force[q] = normal_force[p];
       }
       L.evaluate(count, alpha, mu, dt);
       // Add in pair order.
