@@ -302,16 +302,23 @@ void Simulation::sum_walls_and_integrate() {
     const std::size_t m = end - begin, components = 3 * m;
     alignas(64) double step_m[3 * parallel::kBlock], step_i[3 * parallel::kBlock];
     alignas(64) double work_f[3 * parallel::kBlock], work_t[3 * parallel::kBlock];
+    alignas(64) double dt_m[parallel::kBlock], dt_i[parallel::kBlock];
+#pragma omp simd
     for (std::size_t p = 0; p < m; ++p) {
-      const double dt_m = dt / mass[begin + p], dt_i = dt / inertia[begin + p];
-      for (int a = 0; a < 3; ++a) step_m[3 * p + a] = dt_m, step_i[3 * p + a] = dt_i;
+      dt_m[p] = dt / mass[begin + p];
+      dt_i[p] = dt / inertia[begin + p];
     }
+    for (std::size_t p = 0; p < m; ++p)
+      for (int a = 0; a < 3; ++a) step_m[3 * p + a] = dt_m[p], step_i[3 * p + a] = dt_i[p];
     double* F = force[begin].data();
     double* T = torque[begin].data();
     double* V = velocity[begin].data();
     double* W = spin[begin].data();
     double* X = position[begin].data();
-#pragma omp simd
+    // 0 while every new component is finite; NaN (0·Inf, 0·NaN) once one is not, in any
+    // summation order, which the SIMD reduction may choose.
+    double nonfinite = 0.0;
+#pragma omp simd reduction(+ : nonfinite)
     for (std::size_t e = 0; e < components; ++e) {
       const double f = F[e], t = T[e], v = V[e], w = W[e];
       const double fd = damp(f, v + 0.5 * step_m[e] * f, lambda);
@@ -321,19 +328,20 @@ void Simulation::sum_walls_and_integrate() {
       work_t[e] = (t - td) * (w + w_new);
       V[e] = v_new;
       W[e] = w_new;
-      X[e] = X[e] + dt * v_new;
+      const double x_new = X[e] + dt * v_new;
+      X[e] = x_new;
+      nonfinite += 0.0 * x_new + 0.0 * v_new + 0.0 * w_new;
     }
     for (std::size_t p = 0; p < m; ++p) {
       const double* wf = work_f + 3 * p;
       const double* wt = work_t + 3 * p;
       sp.damping_work += 0.5 * dt * (((wf[0] + wf[1]) + wf[2]) + ((wt[0] + wt[1]) + wt[2]));
-      const Vec3& v_new = velocity[begin + p];
-      if (gravity) sp.gravity_work += mass[begin + p] * g.dot(v_new) * dt;
-      // NaN and Inf propagate through the sum: one test per sphere.
-      if (!std::isfinite(position[begin + p].sum() + v_new.sum() + spin[begin + p].sum()) &&
-          sp.first_bad == ~std::size_t(0))
-        sp.first_bad = begin + p;
+      if (gravity) sp.gravity_work += mass[begin + p] * g.dot(velocity[begin + p]) * dt;
     }
+    if (!(nonfinite == 0.0)) // the first sphere of the block with a non-finite component
+      for (std::size_t p = begin; p < end && sp.first_bad == ~std::size_t(0); ++p)
+        if (!(position[p].allFinite() && velocity[p].allFinite() && spin[p].allFinite()))
+          sp.first_bad = p;
     wall_partial[b] = wp;
     step_partial[b] = sp;
   });
