@@ -24,9 +24,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # become SIMD code: a quotient or square root formed on every lane then selected.
 add_compile_options(-fno-math-errno -fno-trapping-math)
 # No contraction of a·b + c into one fused multiply-add: every operation is rounded as
-# written, so a build for any instruction set gives the same bits as any other (checked:
-# SSE2 and AVX2 builds write identical run files), and results can be compared across
-# machines. Costs nothing measurable in the step.
+# written, so the instruction set does not change results (checked: the x86-64 baseline
+# and AVX2 builds write identical dry and wet run series), and results can be compared
+# across machines. Costs nothing measurable in the step.
 add_compile_options(-ffp-contract=off)
 # Instruction set: the machine that builds (the pair kernel runs 4 lanes with AVX2 against
 # 2 with the x86-64 baseline). For a cluster whose compute nodes differ from the build
