@@ -8,6 +8,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 # executable's contract (exit codes, atomic outputs, messages).
 add_executable(pendular_unit_tests
   unit/test_contact_law.cpp
+  unit/test_pair_lanes.cpp
   unit/test_wall_limit.cpp
   unit/test_timestep.cpp
   unit/test_neighbour_grid.cpp

@@ -1,0 +1,150 @@
+// The SIMD lane form of the pair kernel (engine/pair_lanes.hpp) against the pair-by-pair
+// Vec3 statement of the same physics (contact point, relative velocity, eqs. Kn, Kt, E with
+// the shear carried into the rotated contact plane): both do the same operations in the
+// same order and no build contracts them into fused multiply-adds, so every result must be
+// equal to the bit. Random pairs cover contact and separation, fresh and carried shear,
+// sticking and Coulomb slip, and pairs that just separated (history to be forgotten).
+#include "engine/pair_lanes.hpp"
+#include <cmath>
+#include <gtest/gtest.h>
+#include <limits>
+#include <numbers>
+#include <random>
+
+using namespace pendular;
+
+namespace {
+constexpr double E = 50e6, kAlpha = 0.5, kDt = 5.5e-8;
+const double kMu = std::tan(30.0 * std::numbers::pi / 180.0);
+
+struct Pair {
+  Vec3 xi, xj, vi, vj, wi, wj, shear;
+  double ri, rj, kn, normal_force;
+};
+
+struct Expected {
+  Vec3 force, torque_per_arm, shear;
+  double arm_i, arm_j, normal_force, slip, force_norm;
+  bool touching;
+};
+
+// The law as Vec3 statements (the pair-by-pair form the step used before the lanes).
+Expected reference(const Pair& p) {
+  Expected e{};
+  const Vec3 d = p.xj - p.xi;
+  const double reach = p.ri + p.rj;
+  e.touching = !(d.squaredNorm() > reach * reach);
+  if (!e.touching) {
+    e.shear = p.normal_force != 0.0 ? Vec3::Zero() : p.shear;
+    return e;
+  }
+  const double dist = std::sqrt(d.squaredNorm());
+  const Vec3 n = d / dist;
+  const double un = dist - reach;
+  e.arm_i = p.ri + 0.5 * un;
+  e.arm_j = p.rj + 0.5 * un;
+  const Vec3 vrel = (p.vj - e.arm_j * p.wj.cross(n)) - (p.vi + e.arm_i * p.wi.cross(n));
+  const Vec3 vt = vrel - vrel.dot(n) * n;
+  const double spin = 0.5 * (p.wi + p.wj).dot(n);
+  const double kt = kAlpha * p.kn, fn = -p.kn * un;
+  Vec3 ft = p.shear;
+  const double len2 = ft.squaredNorm();
+  if (len2 > 0.0) {
+    ft -= ft.dot(n) * n;
+    const double l2 = ft.squaredNorm();
+    if (l2 > 0.0) ft *= std::sqrt(len2 / l2);
+    ft += n.cross(ft) * (spin * kDt);
+  }
+  ft -= kt * kDt * vt;
+  const double ft_max = kMu * fn, ft_len = ft.norm();
+  if (ft_len > ft_max) {
+    e.slip = ft_max * (ft_len - ft_max) / kt;
+    ft *= ft_max / ft_len;
+  }
+  e.shear = ft;
+  e.force = fn * n + ft;
+  e.torque_per_arm = -n.cross(ft);
+  e.normal_force = std::max(fn, std::numeric_limits<double>::min());
+  e.force_norm = e.force.norm();
+  return e;
+}
+
+std::vector<Pair> random_pairs(std::size_t count) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), radius(1.75e-5, 3.5e-5), unit(0.0, 1.0);
+  auto vec = [&](double scale) -> Vec3 {
+    const double a = u(rng), b = u(rng), c = u(rng);
+    return Vec3(a, b, c) * scale;
+  };
+  std::vector<Pair> pairs(count);
+  for (Pair& p : pairs) {
+    p.ri = radius(rng), p.rj = radius(rng);
+    const double reach = p.ri + p.rj;
+    const double gap = 0.01 * reach * u(rng); // two thirds touching
+    p.xi = vec(1e-3);
+    p.xj = p.xi + vec(1.0).normalized() * (reach + gap - 0.003 * reach);
+    p.vi = vec(1e-3), p.vj = vec(1e-3), p.wi = vec(20.0), p.wj = vec(20.0);
+    p.kn = 2 * E * p.ri * p.rj / reach;
+    // History: none, small (sticks) or beyond the Coulomb limit (slips).
+    const double limit = kMu * p.kn * 0.003 * reach, pick = unit(rng);
+    const Vec3 shear = vec(1.0).normalized() * limit * (pick < 0.6 ? 0.3 : 3.0);
+    p.shear = pick < 0.2 ? Vec3(Vec3::Zero()) : shear;
+    p.normal_force = unit(rng) < 0.5 ? 0.0 : 1e-3;
+  }
+  return pairs;
+}
+} // namespace
+
+TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
+  const std::vector<Pair> pairs = random_pairs(5 * PairLanes::kLanes + 7); // a partial chunk too
+  std::size_t touching = 0, slipping = 0, forgotten = 0;
+  auto L = std::make_unique<PairLanes>();
+  for (std::size_t k0 = 0; k0 < pairs.size(); k0 += PairLanes::kLanes) {
+    const std::size_t count = std::min(PairLanes::kLanes, pairs.size() - k0);
+    for (std::size_t q = 0; q < count; ++q) {
+      const Pair& p = pairs[k0 + q];
+      const Vec3 d = p.xj - p.xi;
+      L->dx[q] = d.x(), L->dy[q] = d.y(), L->dz[q] = d.z();
+      L->radius_i[q] = p.ri, L->radius_j[q] = p.rj;
+      L->vix[q] = p.vi.x(), L->viy[q] = p.vi.y(), L->viz[q] = p.vi.z();
+      L->vjx[q] = p.vj.x(), L->vjy[q] = p.vj.y(), L->vjz[q] = p.vj.z();
+      L->wix[q] = p.wi.x(), L->wiy[q] = p.wi.y(), L->wiz[q] = p.wi.z();
+      L->wjx[q] = p.wj.x(), L->wjy[q] = p.wj.y(), L->wjz[q] = p.wj.z();
+      L->tx[q] = p.shear.x(), L->ty[q] = p.shear.y(), L->tz[q] = p.shear.z();
+      L->kn[q] = p.kn;
+      L->normal_force[q] = p.normal_force;
+    }
+    L->evaluate(count, kAlpha, kMu, kDt);
+    for (std::size_t q = 0; q < count; ++q) {
+      const Pair& p = pairs[k0 + q];
+      const Expected e = reference(p);
+      SCOPED_TRACE("pair " + std::to_string(k0 + q));
+      EXPECT_EQ(L->shear_x[q], e.shear.x());
+      EXPECT_EQ(L->shear_y[q], e.shear.y());
+      EXPECT_EQ(L->shear_z[q], e.shear.z());
+      if (!e.touching) {
+        EXPECT_EQ(L->normal_force[q], 0.0);
+        forgotten += p.normal_force != 0.0 && p.shear != Vec3::Zero();
+        continue;
+      }
+      ++touching;
+      slipping += e.slip > 0.0;
+      EXPECT_EQ(L->normal_force[q], e.normal_force);
+      EXPECT_EQ(L->fx[q], e.force.x());
+      EXPECT_EQ(L->fy[q], e.force.y());
+      EXPECT_EQ(L->fz[q], e.force.z());
+      EXPECT_EQ(L->torque_x[q], e.torque_per_arm.x());
+      EXPECT_EQ(L->torque_y[q], e.torque_per_arm.y());
+      EXPECT_EQ(L->torque_z[q], e.torque_per_arm.z());
+      EXPECT_EQ(L->arm_i[q], e.arm_i);
+      EXPECT_EQ(L->arm_j[q], e.arm_j);
+      EXPECT_EQ(L->slip[q], e.slip);
+      EXPECT_EQ(L->force_norm[q], e.force_norm);
+    }
+  }
+  // The sample exercises every branch of the law.
+  EXPECT_GT(touching, pairs.size() / 2);
+  EXPECT_GT(slipping, 20u);
+  EXPECT_GT(touching - slipping, 20u);
+  EXPECT_GT(forgotten, 10u);
+}
