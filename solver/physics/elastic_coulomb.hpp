@@ -65,8 +65,9 @@ struct ContactForce {
 /// over a chunk of pairs (engine/pair_lanes.hpp). Inputs: unit normal n (i to j), Un, the
 /// tangential relative velocity vt, the spin about the normal, kn, α, tan φc, dt; in/out: the
 /// shear force (t_x, t_y, t_z) on j. Outputs: the elastic normal magnitude and the slip
-/// dissipation. Operations and their order are those of the Vec3 form below, so both give
-/// the same bits.
+/// dissipation. Operations and their order are those of the law written as Vec3
+/// statements (kept as the reference in tests/unit/test_pair_lanes.cpp, which checks that
+/// both give the same bits).
 inline void elastic_coulomb_lane(double nx, double ny, double nz, double separation, double vtx,
                                  double vty, double vtz, double spin, double kn,
                                  double stiffness_ratio, double friction_coefficient, double dt,
@@ -77,7 +78,8 @@ inline void elastic_coulomb_lane(double nx, double ny, double nz, double separat
 
   // Carry the shear force into the current contact plane: remove its normal component
   // (the plane turned with the pair) keeping its length, then twist it with the pair by
-  // ω_n·dt about n. A zero force stays zero (no rotation, no division).
+  // ω_n·dt about n. A zero force stays zero: its rotated candidate (a 0/0 quotient) is
+  // formed like every lane's, and not selected.
   const double len2 = (tx * tx + ty * ty) + tz * tz;
   const double along = (tx * nx + ty * ny) + tz * nz;
   const double px = tx - along * nx, py = ty - along * ny, pz = tz - along * nz;
