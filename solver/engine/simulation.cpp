@@ -159,28 +159,25 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         }
         ContactStore::PairResult* cross =
             L.cross_line[q] == PairLanes::kNoLine ? nullptr : &cross_result[L.cross_line[q]];
+        // A wet lane always asks its meniscus (it was kept because it touches, holds a
+        // meniscus, or may form a stretched one): the force at Un = 0 while in contact
+        // (eq. CapillaryForce), 0 once the bridge is gone.
+        double fcap = 0.0;
+        if constexpr (Wet)
+          fcap = physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
+                                         stretched, meniscus[p], meniscus_profile[p]);
         ContactStore::PairResult r;
         if (L.normal_force[q] > 0.0) { // touching
           r = {Vec3(L.fx[q], L.fy[q], L.fz[q]), Vec3(L.torque_x[q], L.torque_y[q], L.torque_z[q]),
                L.arm_i[q], L.arm_j[q]};
           double norm = L.force_norm[q];
-          if constexpr (Wet) { // in contact the meniscus pulls with its Un = 0 force (eq.
-                               // CapillaryForce)
-            const Vec3 normal(L.nx[q], L.ny[q], L.nz[q]);
-            r.force_on_second -=
-                physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
-                                        stretched, meniscus[p], meniscus_profile[p]) *
-                normal;
+          if constexpr (Wet) {
+            r.force_on_second -= fcap * Vec3(L.nx[q], L.ny[q], L.nz[q]);
             norm = r.force_on_second.norm();
           }
           block_slip += L.slip[q];
           block_force += norm;
         } else {
-          double fcap = 0.0;
-          if constexpr (Wet) // a stretched meniscus may hold the pair
-            fcap =
-                physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
-                                        stretched, meniscus[p], meniscus_profile[p]);
           if (!(fcap > 0.0)) { // no force on this pair
             if (cross) cross->arm_first = 0.0;
             continue;
@@ -247,21 +244,21 @@ void Simulation::sum_walls_and_integrate() {
   std::vector<WallPartial> wall_partial(blocks);
   std::vector<StepPartial> step_partial(blocks);
   const Vec3 g = engine.gravity;
-  // Raw pointers and local copies: a store through a Vec3 could otherwise alias the
-  // vectors' own pointers and the partials, and every one would be reloaded per sphere.
-  Vec3* force = particles.force.data();
-  Vec3* torque = particles.torque.data();
-  Vec3* velocity = particles.velocity.data();
-  Vec3* spin = particles.angular_velocity.data();
-  Vec3* position = particles.position.data();
-  const double* radius = particles.radius.data();
-  const double* mass = particles.mass.data();
-  const double* inertia = particles.inertia.data();
-  const std::uint32_t* cross_offset = contacts.cross_offset.data();
-  const std::uint32_t* cross_slot = contacts.cross_slot.data();
-  const ContactStore::PairResult* cross = contacts.cross_result.data();
-  const std::array<double, 3> lower = walls.lower, upper = walls.upper;
   parallel::for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    // Pointers, walls and partials local to the thread (as in the pair loop): Eigen's
+    // stores may alias anything, so values read through the closure would be reloaded.
+    Vec3* const force = particles.force.data();
+    Vec3* const torque = particles.torque.data();
+    Vec3* const velocity = particles.velocity.data();
+    Vec3* const spin = particles.angular_velocity.data();
+    Vec3* const position = particles.position.data();
+    const double* const radius = particles.radius.data();
+    const double* const mass = particles.mass.data();
+    const double* const inertia = particles.inertia.data();
+    const std::uint32_t* const cross_offset = contacts.cross_offset.data();
+    const std::uint32_t* const cross_slot = contacts.cross_slot.data();
+    const ContactStore::PairResult* const cross = contacts.cross_result.data();
+    const std::array<double, 3> lower = walls.lower, upper = walls.upper;
     WallPartial wp;
     StepPartial sp;
     for (std::size_t p = begin; p < end; ++p) {
