@@ -50,7 +50,7 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
       if (second[p] / parallel::kBlock != b) line[p] = lines++;
   }
   block_cross_offset[blocks] = lines;
-  cross_result.assign(lines, PairResult{Vec3::Zero(), Vec3::Zero(), 0.0, 0.0});
+  cross_result.assign(lines, kNoForce);
   cross_offset.assign(particle_count + 1, 0);
   for (std::size_t p = 0; p < m; ++p)
     if (line[p] != ~std::uint32_t(0)) ++cross_offset[second[p] + 1];

@@ -30,12 +30,14 @@ struct ContactStore {
   std::vector<bridge::MeniscusProfile> meniscus_profile;
   bool menisci_enabled = false;
 
-  /// What the per-particle sums need from one pair, in one 64-byte cache line.
-  struct alignas(64) PairResult {
-    Vec3 force_on_second;         // N (on the first sphere: the opposite)
-    Vec3 torque_per_arm;          // −(n × Ft), N: torque on each sphere = its arm · this
-    double arm_first, arm_second; // m, centre to contact point; arm_first = 0: no force
+  /// What a cross-block pair adds to its second sphere, in one 64-byte cache line.
+  struct alignas(64) CrossResult {
+    Vec3 force_on_second;  // N (on the first sphere: the opposite)
+    Vec3 torque_on_second; // N·m
   };
+  /// A pair without force: −0.0 is the identity of addition (−0 + x = x for every x, +0.0
+  /// included), so adding it to a sum changes no bit of it.
+  static inline const CrossResult kNoForce{Vec3::Constant(-0.0), Vec3::Constant(-0.0)};
 
   std::vector<double> normal_force; // N, elastic repulsive magnitude (0: not touching)
   /// Kn per pair (eq. E), a function of the radii and E: filled by the step for the
@@ -52,7 +54,7 @@ struct ContactStore {
   // pair order; block b's lines start at block_cross_offset[b]. Written by the pair loop of
   // the last force evaluation.
   std::vector<std::uint32_t> block_cross_offset;
-  std::vector<PairResult> cross_result;
+  std::vector<CrossResult> cross_result;
   // By their `second` particle p: entries [cross_offset[p], cross_offset[p+1]) of
   // `cross_slot`, lines of cross_result in increasing pair order.
   std::vector<std::uint32_t> cross_offset;

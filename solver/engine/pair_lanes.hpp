@@ -19,7 +19,7 @@
 namespace pendular {
 
 struct PairLanes {
-  static constexpr std::size_t kLanes = 64;
+  static constexpr std::size_t kLanes = 128;
 
   // Gathered per pair (i = first, j = second).
   alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes]; // x_j − x_i, m
@@ -34,21 +34,25 @@ struct PairLanes {
   // new one, 0 when not touching, else at least the smallest positive double (a touching
   // pair reports a positive normal force even at zero overlap).
   alignas(64) double normal_force[kLanes];
-  std::uint32_t pair[kLanes];       // index in the contact store
-  std::uint32_t cross_line[kLanes]; // line in ContactStore::cross_result, or kNoLine
-  static constexpr std::uint32_t kNoLine = ~std::uint32_t(0);
+  std::uint32_t pair[kLanes]; // index in the contact store
+  // Where the force and torque on the second sphere go: its own sums, or the pair's cross
+  // line (second sphere in a later block).
+  Vec3* second_force[kLanes];
+  Vec3* second_torque[kLanes];
 
   // Results per pair.
   // New shear force on j: zero for pairs that just separated, the history for other
   // non-touching pairs (already empty).
   alignas(64) double shear_x[kLanes], shear_y[kLanes], shear_z[kLanes];
-  alignas(64) double nx[kLanes], ny[kLanes], nz[kLanes];                   // unit normal i → j
-  alignas(64) double distance[kLanes];                                     // m
-  alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes];                   // contact force on j, N
-  alignas(64) double torque_x[kLanes], torque_y[kLanes], torque_z[kLanes]; // −(n × Ft)
-  alignas(64) double arm_i[kLanes], arm_j[kLanes]; // centre to contact point, m
-  alignas(64) double slip[kLanes];                 // J, this step
-  alignas(64) double force_norm[kLanes];           // |contact force|, N
+  alignas(64) double nx[kLanes], ny[kLanes], nz[kLanes]; // unit normal i → j
+  alignas(64) double distance[kLanes];                   // m
+  alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes]; // contact force on j, N
+  // Torques of the shear force, arm · (−(n × Ft)), the arm from each centre to the contact
+  // point in the middle of the overlap, N·m.
+  alignas(64) double torque_ix[kLanes], torque_iy[kLanes], torque_iz[kLanes];
+  alignas(64) double torque_jx[kLanes], torque_jy[kLanes], torque_jz[kLanes];
+  alignas(64) double slip[kLanes];       // J, this step
+  alignas(64) double force_norm[kLanes]; // |contact force|, N
 
   /// Contact kinematics and the elastic-Coulomb law (eqs. Kn, Kt, E) on lanes [0, count).
   /// Reads the gathered columns; writes the results and normal_force.
@@ -93,15 +97,28 @@ struct PairLanes {
       fx[q] = gx;
       fy[q] = gy;
       fz[q] = gz;
-      torque_x[q] = -(uy * sz - uz * sy);
-      torque_y[q] = -(uz * sx - ux * sz);
-      torque_z[q] = -(ux * sy - uy * sx);
-      arm_i[q] = ai;
-      arm_j[q] = aj;
+      const double cx = -(uy * sz - uz * sy), cy = -(uz * sx - ux * sz), cz = -(ux * sy - uy * sx);
+      torque_ix[q] = ai * cx;
+      torque_iy[q] = ai * cy;
+      torque_iz[q] = ai * cz;
+      torque_jx[q] = aj * cx;
+      torque_jy[q] = aj * cy;
+      torque_jz[q] = aj * cz;
       slip[q] = touch ? dissipation : 0.0;
       force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
     }
   }
+};
+
+/// The candidate pairs of one gather window, before the lanes keep those that carry a force.
+struct CandidateWindow {
+  static constexpr std::size_t kSize = 64;
+  alignas(64) double dx[kSize], dy[kSize], dz[kSize]; // x_j − x_i, m
+  alignas(64) double radius_i[kSize], radius_j[kSize];
+  Vec3* second_force[kSize];
+  Vec3* second_torque[kSize];
+  bool carries[kSize];   // touching, or (wet) held by a meniscus
+  bool separated[kSize]; // carried a normal force until this step and no longer does
 };
 
 } // namespace pendular

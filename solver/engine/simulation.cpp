@@ -86,47 +86,65 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     physics::FrictionHistory* const friction = c.friction.data();
     double* const normal_force = c.normal_force.data();
     const double* const normal_stiffness = c.normal_stiffness.data();
-    ContactStore::PairResult* const cross_result = c.cross_result.data();
+    ContactStore::CrossResult* const cross_result = c.cross_result.data();
     std::uint8_t* const meniscus = c.meniscus.data();
     bridge::MeniscusProfile* const meniscus_profile = c.meniscus_profile.data();
     for (std::size_t p = p_begin; p < p_end; ++p) {
       force[p] = mass[p] * gravity;
       torque[p].setZero();
     }
-    PairLanes L; // on the thread's stack, 20 KB
-    // Pairs are sorted by `first`: the first sphere's sums stay in registers (fi, ti)
-    // while its pairs run, in the same order as in memory.
-    std::uint32_t current = ~std::uint32_t(0);
-    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    // Every cross line starts the step as "no force" (−0.0, which adds as nothing); the
+    // pair adds its result to it if it carries one.
+    std::fill(cross_result + c.block_cross_offset[b], cross_result + c.block_cross_offset[b + 1],
+              ContactStore::kNoForce);
+    PairLanes L;        // on the thread's stack, 40 KB
+    CandidateWindow cw; // 5 KB
     double block_slip = 0.0, block_force = 0.0;
     std::size_t slot = c.block_cross_offset[b]; // cross lines are in pair order
     std::size_t k = c.block_pair_offset[b];
     const std::size_t end = c.block_pair_offset[b + 1];
     while (k < end) {
-      // Gather the next kLanes pairs that carry a force. A pair that does not (not touching,
-      // no meniscus that may hold it) adds nothing to any sum, so leaving it out keeps the
-      // order of every sum; its history is settled here.
+      // Fill the lanes with the next pairs that carry a force, a window of candidates at a
+      // time. A pair that does not (not touching, no meniscus that may hold it) adds nothing
+      // to any sum, so leaving it out keeps the order of every sum; its history is settled
+      // here.
       std::size_t count = 0;
-      for (; k < end && count < PairLanes::kLanes; ++k) {
-        const std::uint32_t i = first[k], j = second[k];
-        const std::uint32_t line = j < p_end ? PairLanes::kNoLine : std::uint32_t(slot++);
-        const Vec3 d = x[j] - x[i];
-        const double reach = rad[i] + rad[j];
-        bool carries = !(d.squaredNorm() > reach * reach); // Un = 0 touches (U_creation = 0)
-        if constexpr (Wet) carries = carries || meniscus[k] || stretched;
-        // Every pair's geometry goes into lane `count`, which only a carrying pair keeps: a
-        // dense packing's one-in-three non-touching pairs would mispredict a branch.
-        const std::size_t q = count;
-        count += carries;
-        L.pair[q] = std::uint32_t(k);
-        L.cross_line[q] = line;
-        L.dx[q] = d.x(), L.dy[q] = d.y(), L.dz[q] = d.z();
-        L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
-        if (!carries && normal_force[k] != 0.0) { // just separated: the shear is forgotten
-          normal_force[k] = 0.0;
-          friction[k].shear_force.setZero();
+      while (k < end && count + CandidateWindow::kSize <= PairLanes::kLanes) {
+        const std::size_t size = std::min(CandidateWindow::kSize, end - k);
+        // Each candidate's geometry, independently of the others: the running count of
+        // kept lanes would otherwise chain every candidate's loads to the previous one's.
+        for (std::size_t e = 0; e < size; ++e) {
+          const std::size_t p = k + e;
+          const std::uint32_t i = first[p], j = second[p];
+          const bool cross = j >= p_end;
+          cw.second_force[e] = cross ? &cross_result[slot].force_on_second : &force[j];
+          cw.second_torque[e] = cross ? &cross_result[slot].torque_on_second : &torque[j];
+          slot += cross;
+          const Vec3 d = x[j] - x[i];
+          const double reach = rad[i] + rad[j];
+          bool carries = !(d.squaredNorm() > reach * reach); // Un = 0 touches (U_creation = 0)
+          if constexpr (Wet) carries = carries | (meniscus[p] != 0) | stretched;
+          cw.dx[e] = d.x(), cw.dy[e] = d.y(), cw.dz[e] = d.z();
+          cw.radius_i[e] = rad[i], cw.radius_j[e] = rad[j];
+          cw.carries[e] = carries;
+          cw.separated[e] = !carries & (normal_force[p] != 0.0);
         }
-        if (!carries && line != PairLanes::kNoLine) cross_result[line].arm_first = 0.0;
+        // Keep the carrying ones (without a branch: a third of the candidates do not touch);
+        // forget the shear of the pairs that just separated (rare: a predictable branch).
+        for (std::size_t e = 0; e < size; ++e) {
+          const std::size_t q = count;
+          count += cw.carries[e];
+          L.pair[q] = std::uint32_t(k + e);
+          L.dx[q] = cw.dx[e], L.dy[q] = cw.dy[e], L.dz[q] = cw.dz[e];
+          L.radius_i[q] = cw.radius_i[e], L.radius_j[q] = cw.radius_j[e];
+          L.second_force[q] = cw.second_force[e];
+          L.second_torque[q] = cw.second_torque[e];
+          if (cw.separated[e]) {
+            normal_force[k + e] = 0.0;
+            friction[k + e].shear_force.setZero();
+          }
+        }
+        k += size;
       }
       // The kept lanes' motion and history.
       for (std::size_t q = 0; q < count; ++q) {
@@ -142,63 +160,44 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         L.normal_force[q] = normal_force[p];
       }
       L.evaluate(count, alpha, mu, dt);
-      // Add in pair order.
+      // Add in pair order. Pairs are sorted by `first`, so the first sphere's sums receive
+      // its pairs in memory order, after every pair that has it as second sphere.
       for (std::size_t q = 0; q < count; ++q) {
         const std::size_t p = L.pair[q];
-        const std::uint32_t i = first[p], j = second[p];
+        const std::uint32_t i = first[p];
         friction[p].shear_force = Vec3(L.shear_x[q], L.shear_y[q], L.shear_z[q]);
         normal_force[p] = L.normal_force[q];
-        if (i != current) {
-          if (current != ~std::uint32_t(0)) {
-            force[current] = fi;
-            torque[current] = ti;
+        Vec3 f(L.fx[q], L.fy[q], L.fz[q]);
+        Vec3 torque_i(L.torque_ix[q], L.torque_iy[q], L.torque_iz[q]);
+        Vec3 torque_j(L.torque_jx[q], L.torque_jy[q], L.torque_jz[q]);
+        if constexpr (Wet) {
+          // A wet lane always asks its meniscus (it was kept because it touches, holds a
+          // meniscus, or may form a stretched one): the force at Un = 0 while in contact
+          // (eq. CapillaryForce), 0 once the bridge is gone.
+          const std::uint32_t j = second[p];
+          const double fcap =
+              physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
+                                      stretched, meniscus[p], meniscus_profile[p]);
+          if (L.normal_force[q] > 0.0) { // touching
+            f -= fcap * Vec3(L.nx[q], L.ny[q], L.nz[q]);
+            block_slip += L.slip[q];
+            block_force += f.norm();
+          } else {
+            if (!(fcap > 0.0)) continue; // no force on this pair
+            // Attractive, along the centre line: j pulled towards i; no torque.
+            f = -(fcap / L.distance[q]) * Vec3(L.dx[q], L.dy[q], L.dz[q]);
+            torque_i = rad[i] * Vec3::Zero();
+            torque_j = rad[j] * Vec3::Zero();
           }
-          current = i;
-          fi = force[i];
-          ti = torque[i];
-        }
-        ContactStore::PairResult* cross =
-            L.cross_line[q] == PairLanes::kNoLine ? nullptr : &cross_result[L.cross_line[q]];
-        // A wet lane always asks its meniscus (it was kept because it touches, holds a
-        // meniscus, or may form a stretched one): the force at Un = 0 while in contact
-        // (eq. CapillaryForce), 0 once the bridge is gone.
-        double fcap = 0.0;
-        if constexpr (Wet)
-          fcap = physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
-                                         stretched, meniscus[p], meniscus_profile[p]);
-        ContactStore::PairResult r;
-        if (L.normal_force[q] > 0.0) { // touching
-          r = {Vec3(L.fx[q], L.fy[q], L.fz[q]), Vec3(L.torque_x[q], L.torque_y[q], L.torque_z[q]),
-               L.arm_i[q], L.arm_j[q]};
-          double norm = L.force_norm[q];
-          if constexpr (Wet) {
-            r.force_on_second -= fcap * Vec3(L.nx[q], L.ny[q], L.nz[q]);
-            norm = r.force_on_second.norm();
-          }
+        } else { // a dry lane was kept because it touches
           block_slip += L.slip[q];
-          block_force += norm;
-        } else {
-          if (!(fcap > 0.0)) { // no force on this pair
-            if (cross) cross->arm_first = 0.0;
-            continue;
-          }
-          // Attractive: j pulled towards i; arms non-zero: a force.
-          const Vec3 d(L.dx[q], L.dy[q], L.dz[q]);
-          r = {-(fcap / L.distance[q]) * d, Vec3::Zero(), rad[i], rad[j]};
+          block_force += L.force_norm[q];
         }
-        fi -= r.force_on_second;
-        ti += r.arm_first * r.torque_per_arm;
-        if (cross) {
-          *cross = r;
-        } else {
-          force[j] += r.force_on_second;
-          torque[j] += r.arm_second * r.torque_per_arm;
-        }
+        force[i] -= f;
+        torque[i] += torque_i;
+        *L.second_force[q] += f;
+        *L.second_torque[q] += torque_j;
       }
-    }
-    if (current != ~std::uint32_t(0)) {
-      force[current] = fi;
-      torque[current] = ti;
     }
     slip[b] = block_slip;
     force_sum[b] = block_force;
@@ -257,17 +256,16 @@ void Simulation::sum_walls_and_integrate() {
     const double* const inertia = particles.inertia.data();
     const std::uint32_t* const cross_offset = contacts.cross_offset.data();
     const std::uint32_t* const cross_slot = contacts.cross_slot.data();
-    const ContactStore::PairResult* const cross = contacts.cross_result.data();
+    const ContactStore::CrossResult* const cross = contacts.cross_result.data();
     const std::array<double, 3> lower = walls.lower, upper = walls.upper;
     WallPartial wp;
     StepPartial sp;
     for (std::size_t p = begin; p < end; ++p) {
       Vec3 f = force[p], t = torque[p];
       for (std::uint32_t e = cross_offset[p]; e < cross_offset[p + 1]; ++e) {
-        const ContactStore::PairResult& r = cross[cross_slot[e]];
-        if (r.arm_first == 0.0) continue; // no force on this pair
-        f += r.force_on_second;
-        t += r.arm_second * r.torque_per_arm;
+        const ContactStore::CrossResult& r = cross[cross_slot[e]];
+        f += r.force_on_second; // −0.0 from a pair without force: adds nothing
+        t += r.torque_on_second;
       }
       const Vec3 xp = position[p];
       const double rp = radius[p];

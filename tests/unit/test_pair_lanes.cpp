@@ -23,8 +23,8 @@ struct Pair {
 };
 
 struct Expected {
-  Vec3 force, torque_per_arm, shear;
-  double arm_i, arm_j, normal_force, slip, force_norm;
+  Vec3 force, torque_i, torque_j, shear;
+  double normal_force, slip, force_norm;
   bool touching;
 };
 
@@ -41,9 +41,8 @@ Expected reference(const Pair& p) {
   const double dist = std::sqrt(d.squaredNorm());
   const Vec3 n = d / dist;
   const double un = dist - reach;
-  e.arm_i = p.ri + 0.5 * un;
-  e.arm_j = p.rj + 0.5 * un;
-  const Vec3 vrel = (p.vj - e.arm_j * p.wj.cross(n)) - (p.vi + e.arm_i * p.wi.cross(n));
+  const double arm_i = p.ri + 0.5 * un, arm_j = p.rj + 0.5 * un;
+  const Vec3 vrel = (p.vj - arm_j * p.wj.cross(n)) - (p.vi + arm_i * p.wi.cross(n));
   const Vec3 vt = vrel - vrel.dot(n) * n;
   const double spin = 0.5 * (p.wi + p.wj).dot(n);
   const double kt = kAlpha * p.kn, fn = -p.kn * un;
@@ -63,7 +62,9 @@ Expected reference(const Pair& p) {
   }
   e.shear = ft;
   e.force = fn * n + ft;
-  e.torque_per_arm = -n.cross(ft);
+  const Vec3 torque_per_arm = -n.cross(ft);
+  e.torque_i = arm_i * torque_per_arm;
+  e.torque_j = arm_j * torque_per_arm;
   e.normal_force = std::max(fn, std::numeric_limits<double>::min());
   e.force_norm = e.force.norm();
   return e;
@@ -133,11 +134,12 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
       EXPECT_EQ(L->fx[q], e.force.x());
       EXPECT_EQ(L->fy[q], e.force.y());
       EXPECT_EQ(L->fz[q], e.force.z());
-      EXPECT_EQ(L->torque_x[q], e.torque_per_arm.x());
-      EXPECT_EQ(L->torque_y[q], e.torque_per_arm.y());
-      EXPECT_EQ(L->torque_z[q], e.torque_per_arm.z());
-      EXPECT_EQ(L->arm_i[q], e.arm_i);
-      EXPECT_EQ(L->arm_j[q], e.arm_j);
+      EXPECT_EQ(L->torque_ix[q], e.torque_i.x());
+      EXPECT_EQ(L->torque_iy[q], e.torque_i.y());
+      EXPECT_EQ(L->torque_iz[q], e.torque_i.z());
+      EXPECT_EQ(L->torque_jx[q], e.torque_j.x());
+      EXPECT_EQ(L->torque_jy[q], e.torque_j.y());
+      EXPECT_EQ(L->torque_jz[q], e.torque_j.z());
       EXPECT_EQ(L->slip[q], e.slip);
       EXPECT_EQ(L->force_norm[q], e.force_norm);
     }
