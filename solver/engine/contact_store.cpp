@@ -56,9 +56,13 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
     if (line[p] != ~std::uint32_t(0)) ++cross_offset[second[p] + 1];
   for (std::size_t i = 0; i < particle_count; ++i) cross_offset[i + 1] += cross_offset[i];
   cross_slot.assign(cross_offset[particle_count], 0);
+  cross_owner.assign(cross_offset[particle_count], 0);
   std::vector<std::uint32_t> fill(cross_offset.begin(), cross_offset.end() - 1);
   for (std::size_t p = 0; p < m; ++p)
-    if (line[p] != ~std::uint32_t(0)) cross_slot[fill[second[p]]++] = line[p];
+    if (line[p] != ~std::uint32_t(0)) {
+      cross_owner[fill[second[p]]] = second[p];
+      cross_slot[fill[second[p]]++] = line[p];
+    }
 }
 
 std::size_t ContactStore::touching_count() const {

@@ -56,9 +56,10 @@ struct ContactStore {
   std::vector<std::uint32_t> block_cross_offset;
   std::vector<CrossResult> cross_result;
   // By their `second` particle p: entries [cross_offset[p], cross_offset[p+1]) of
-  // `cross_slot`, lines of cross_result in increasing pair order.
+  // `cross_slot`, lines of cross_result in increasing pair order; cross_owner[e] = p.
   std::vector<std::uint32_t> cross_offset;
   std::vector<std::uint32_t> cross_slot;
+  std::vector<std::uint32_t> cross_owner;
 
   std::size_t size() const { return first.size(); }
 

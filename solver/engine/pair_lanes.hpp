@@ -1,11 +1,11 @@
 #pragma once
 // The pair loop's structure-of-arrays chunk. The step runs over its pairs in chunks of
-// kLanes pairs that carry a force: a scalar gather skips the others (settling their
-// history) and copies what the contact law needs into the chunk's columns, one jump-free
-// loop evaluates contact kinematics and the law on every lane at once (SIMD), and a scalar
-// pass adds the results to the spheres in pair order (engine/simulation.cpp). Lanes that
-// do not touch (a meniscus holding a pair apart) are evaluated too and their elastic
-// results dropped by a select.
+// kLanes pairs that carry a force or must forget one: a scalar gather skips the others and
+// copies what the contact law needs into the chunk's columns, one jump-free loop evaluates
+// contact kinematics and the law on every lane at once (SIMD), and a scalar pass adds the
+// results to the spheres in pair order (engine/simulation.cpp). Lanes that do not touch (a
+// meniscus holding a pair apart, a pair that just separated) are evaluated too and their
+// elastic results dropped by a select.
 //
 // Every lane does the operations of the scalar law (physics/elastic_coulomb.hpp) in the
 // same order, so the chunked step gives the same bits as a pair-by-pair one.
@@ -19,7 +19,7 @@
 namespace pendular {
 
 struct PairLanes {
-  static constexpr std::size_t kLanes = 128;
+  static constexpr std::size_t kLanes = 64;
 
   // Gathered per pair (i = first, j = second).
   alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes]; // x_j − x_i, m
@@ -35,10 +35,11 @@ struct PairLanes {
   // pair reports a positive normal force even at zero overlap).
   alignas(64) double normal_force[kLanes];
   std::uint32_t pair[kLanes]; // index in the contact store
-  // Where the force and torque on the second sphere go: its own sums, or the pair's cross
-  // line (second sphere in a later block).
-  Vec3* second_force[kLanes];
-  Vec3* second_torque[kLanes];
+  // Where the force and torque on the second sphere are added: its own sums (this is the
+  // sphere's index), or the pair's line in ContactStore::cross_result (second sphere in a
+  // later block; this is the line).
+  std::uint32_t second_sum[kLanes];
+  bool second_is_cross[kLanes];
 
   // Results per pair.
   // New shear force on j: zero for pairs that just separated, the history for other
@@ -108,17 +109,6 @@ struct PairLanes {
       force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
     }
   }
-};
-
-/// The candidate pairs of one gather window, before the lanes keep those that carry a force.
-struct CandidateWindow {
-  static constexpr std::size_t kSize = 64;
-  alignas(64) double dx[kSize], dy[kSize], dz[kSize]; // x_j − x_i, m
-  alignas(64) double radius_i[kSize], radius_j[kSize];
-  Vec3* second_force[kSize];
-  Vec3* second_torque[kSize];
-  bool carries[kSize];   // touching, or (wet) held by a meniscus
-  bool separated[kSize]; // carried a normal force until this step and no longer does
 };
 
 } // namespace pendular

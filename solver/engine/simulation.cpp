@@ -97,54 +97,37 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     // pair adds its result to it if it carries one.
     std::fill(cross_result + c.block_cross_offset[b], cross_result + c.block_cross_offset[b + 1],
               ContactStore::kNoForce);
-    PairLanes L;        // on the thread's stack, 40 KB
-    CandidateWindow cw; // 5 KB
+    PairLanes L; // on the thread's stack, 20 KB
     double block_slip = 0.0, block_force = 0.0;
     std::size_t slot = c.block_cross_offset[b]; // cross lines are in pair order
     std::size_t k = c.block_pair_offset[b];
     const std::size_t end = c.block_pair_offset[b + 1];
     while (k < end) {
-      // Fill the lanes with the next pairs that carry a force, a window of candidates at a
-      // time. A pair that does not (not touching, no meniscus that may hold it) adds nothing
-      // to any sum, so leaving it out keeps the order of every sum; its history is settled
-      // here.
+      // Gather the next kLanes pairs that carry a force or must forget one: touching
+      // (Un = 0 touches, U_creation = 0), touching until this step (the lanes forget their
+      // shear), or (wet) held by a meniscus. Any other pair adds nothing to any sum, so
+      // leaving it out keeps the order of every sum. Every candidate's geometry goes into
+      // lane `count`, which only a kept pair keeps: a dense packing's one-in-three
+      // non-touching pairs would mispredict a branch.
       std::size_t count = 0;
-      while (k < end && count + CandidateWindow::kSize <= PairLanes::kLanes) {
-        const std::size_t size = std::min(CandidateWindow::kSize, end - k);
-        // Each candidate's geometry, independently of the others: the running count of
-        // kept lanes would otherwise chain every candidate's loads to the previous one's.
-        for (std::size_t e = 0; e < size; ++e) {
-          const std::size_t p = k + e;
-          const std::uint32_t i = first[p], j = second[p];
-          const bool cross = j >= p_end;
-          cw.second_force[e] = cross ? &cross_result[slot].force_on_second : &force[j];
-          cw.second_torque[e] = cross ? &cross_result[slot].torque_on_second : &torque[j];
-          slot += cross;
-          const Vec3 d = x[j] - x[i];
-          const double reach = rad[i] + rad[j];
-          bool carries = !(d.squaredNorm() > reach * reach); // Un = 0 touches (U_creation = 0)
-          if constexpr (Wet) carries = carries | (meniscus[p] != 0) | stretched;
-          cw.dx[e] = d.x(), cw.dy[e] = d.y(), cw.dz[e] = d.z();
-          cw.radius_i[e] = rad[i], cw.radius_j[e] = rad[j];
-          cw.carries[e] = carries;
-          cw.separated[e] = !carries & (normal_force[p] != 0.0);
-        }
-        // Keep the carrying ones (without a branch: a third of the candidates do not touch);
-        // forget the shear of the pairs that just separated (rare: a predictable branch).
-        for (std::size_t e = 0; e < size; ++e) {
-          const std::size_t q = count;
-          count += cw.carries[e];
-          L.pair[q] = std::uint32_t(k + e);
-          L.dx[q] = cw.dx[e], L.dy[q] = cw.dy[e], L.dz[q] = cw.dz[e];
-          L.radius_i[q] = cw.radius_i[e], L.radius_j[q] = cw.radius_j[e];
-          L.second_force[q] = cw.second_force[e];
-          L.second_torque[q] = cw.second_torque[e];
-          if (cw.separated[e]) {
-            normal_force[k + e] = 0.0;
-            friction[k + e].shear_force.setZero();
-          }
-        }
-        k += size;
+      for (; k < end && count < PairLanes::kLanes; ++k) {
+        const std::uint32_t i = first[k], j = second[k];
+        const Vec3 d = x[j] - x[i];
+        const double reach = rad[i] + rad[j];
+        bool keep = !(d.squaredNorm() > reach * reach) | (normal_force[k] != 0.0);
+        if constexpr (Wet) keep = keep | (meniscus[k] != 0) | stretched;
+        const bool cross = j >= p_end;
+        const std::size_t q = count;
+        count += keep;
+        L.pair[q] = std::uint32_t(k);
+        L.dx[q] = d.x(), L.dy[q] = d.y(), L.dz[q] = d.z();
+        L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
+        // cross ? slot : j through a mask: GCC compiles the select to a jump, which would
+        // mispredict (15% of the pairs are cross pairs, in no regular pattern).
+        const std::uint32_t mask = 0u - std::uint32_t(cross);
+        L.second_sum[q] = j ^ ((j ^ std::uint32_t(slot)) & mask);
+        L.second_is_cross[q] = cross;
+        slot += cross;
       }
       // The kept lanes' motion and history.
       for (std::size_t q = 0; q < count; ++q) {
@@ -189,14 +172,20 @@ template <bool Wet> void Simulation::compute_pair_forces() {
             torque_i = rad[i] * Vec3::Zero();
             torque_j = rad[j] * Vec3::Zero();
           }
-        } else { // a dry lane was kept because it touches
+        } else {
+          if (!(L.normal_force[q] > 0.0)) continue; // just separated: no force
           block_slip += L.slip[q];
           block_force += L.force_norm[q];
         }
         force[i] -= f;
         torque[i] += torque_i;
-        *L.second_force[q] += f;
-        *L.second_torque[q] += torque_j;
+        if (L.second_is_cross[q]) {
+          cross_result[L.second_sum[q]].force_on_second += f;
+          cross_result[L.second_sum[q]].torque_on_second += torque_j;
+        } else {
+          force[L.second_sum[q]] += f;
+          torque[L.second_sum[q]] += torque_j;
+        }
       }
     }
     slip[b] = block_slip;
@@ -256,17 +245,20 @@ void Simulation::sum_walls_and_integrate() {
     const double* const inertia = particles.inertia.data();
     const std::uint32_t* const cross_offset = contacts.cross_offset.data();
     const std::uint32_t* const cross_slot = contacts.cross_slot.data();
+    const std::uint32_t* const cross_owner = contacts.cross_owner.data();
     const ContactStore::CrossResult* const cross = contacts.cross_result.data();
     const std::array<double, 3> lower = walls.lower, upper = walls.upper;
     WallPartial wp;
     StepPartial sp;
+    // One flat loop over the block's cross lines, sorted by sphere (no loop per sphere,
+    // whose trip count of 0, 1, 2... would mispredict).
+    for (std::uint32_t e = cross_offset[begin]; e < cross_offset[end]; ++e) {
+      const ContactStore::CrossResult& r = cross[cross_slot[e]];
+      force[cross_owner[e]] += r.force_on_second; // −0.0 from a pair without force: adds nothing
+      torque[cross_owner[e]] += r.torque_on_second;
+    }
     for (std::size_t p = begin; p < end; ++p) {
-      Vec3 f = force[p], t = torque[p];
-      for (std::uint32_t e = cross_offset[p]; e < cross_offset[p + 1]; ++e) {
-        const ContactStore::CrossResult& r = cross[cross_slot[e]];
-        f += r.force_on_second; // −0.0 from a pair without force: adds nothing
-        t += r.torque_on_second;
-      }
+      Vec3 f = force[p];
       const Vec3 xp = position[p];
       const double rp = radius[p];
       for (int a = 0; a < 3; ++a) {
@@ -289,7 +281,6 @@ void Simulation::sum_walls_and_integrate() {
         }
       }
       force[p] = f;
-      torque[p] = t;
     }
 
     // Integration, on the block's components as flat arrays (x, y, z of every sphere in
