@@ -257,15 +257,17 @@ void Simulation::sum_walls_and_integrate() {
       force[cross_owner[e]] += r.force_on_second; // −0.0 from a pair without force: adds nothing
       torque[cross_owner[e]] += r.torque_on_second;
     }
+    // Walls = infinite-radius limit of the normal law; frictionless, so no torque. On plain
+    // doubles: a Vec3 indexed by axis lived on the stack, and its stores and loads of
+    // different widths stalled.
     for (std::size_t p = begin; p < end; ++p) {
-      Vec3 f = force[p];
-      const Vec3 xp = position[p];
+      double* const f = force[p].data();
+      const double* const xp = position[p].data();
       const double rp = radius[p];
+      const double kw = physics::wall_normal_stiffness(young, rp);
       for (int a = 0; a < 3; ++a) {
-        // Wall = infinite-radius limit of the normal law; frictionless, so no torque.
         const double un_lo = (xp[a] - lower[a]) - rp;
         if (un_lo < 0.0) {
-          const double kw = physics::wall_normal_stiffness(young, rp);
           f[a] += -kw * un_lo;
           wp.lower_force[a] += -kw * un_lo;
           wp.lower_stiffness[a] += kw;
@@ -273,14 +275,12 @@ void Simulation::sum_walls_and_integrate() {
         }
         const double un_hi = (upper[a] - xp[a]) - rp;
         if (un_hi < 0.0) {
-          const double kw = physics::wall_normal_stiffness(young, rp);
           f[a] -= -kw * un_hi;
           wp.upper_force[a] += -kw * un_hi;
           wp.upper_stiffness[a] += kw;
           ++wp.upper_contacts[a];
         }
       }
-      force[p] = f;
     }
 
     // Integration, on the block's components as flat arrays (x, y, z of every sphere in
