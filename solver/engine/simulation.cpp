@@ -155,8 +155,9 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         Vec3 torque_j(L.torque_jx[q], L.torque_jy[q], L.torque_jz[q]);
         if constexpr (Wet) {
           // A wet lane always asks its meniscus (it was kept because it touches, holds a
-          // meniscus, or may form a stretched one): the force at Un = 0 while in contact
-          // (eq. CapillaryForce), 0 once the bridge is gone.
+          // meniscus, may form a stretched one, or just separated): the force at Un = 0
+          // while in contact (eq. CapillaryForce), 0 once the bridge is gone or if none
+          // formed.
           const std::uint32_t j = second[p];
           const double fcap =
               physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
