@@ -18,6 +18,11 @@
 #   YADE         yade executable (default: yade)
 #   PEER_WARMUP  untimed YADE warm-up steps (default 100)
 #   REPEATS      rounds (default 2)
+#   BASELINE     another pendular build directory (e.g. of an older commit): each round runs
+#                it too, just before pendular, and the summary adds pendular/baseline and
+#                baseline/YADE. The host's speed moves from hour to hour and not by the same
+#                factor for both codes; a baseline whose ratio to YADE was measured on a
+#                quiet host carries that ratio over to a busy one.
 #
 # Order: for each round, for threads in 1 2: pendular, then YADE (2 x 2 x 2 = 8 runs),
 # so that drifts in machine load hit both codes alike. Each (code, threads) keeps the best
@@ -90,6 +95,11 @@ if [ ! -x "$solver" ]; then
     echo "peer_triaxial:   build it first (cmake -S . -B $BUILD && cmake --build $BUILD), or set BUILD=<dir>;" >&2
     echo "peer_triaxial:   running the YADE side only, no ratios." >&2
 fi
+baseline=
+if [ -n "${BASELINE:-}" ]; then
+    baseline=$BASELINE/solver/pendular-solve
+    [ -x "$baseline" ] || die "BASELINE=$BASELINE has no executable solver/pendular-solve"
+fi
 if ! command -v "$YADE" >/dev/null 2>&1; then
     die "YADE not found ('$YADE'); install it: DEBIAN_FRONTEND=noninteractive apt-get install -y yade"
 fi
@@ -137,18 +147,20 @@ other_pct() { # LOGFILE -> CPU used by other processes during the run, in % of o
     awk '{ if ($2 > 0) printf "%.1f", 100 * $1 / $2; else print "nan" }' "$1.other" 2>/dev/null || echo nan
 }
 
-run_pendular() { # threads round
-    local t=$1 r=$2 out=$work/pendular_t$1_r$2
+run_pendular() { # threads round [executable label]
+    local t=$1 r=$2 bin=${3:-$solver} label=${4:-pendular}
+    local out=$work/${label}_t$1_r$2
     mkdir -p "$out"
-    if ! measured "$out.log" "$solver" run "$SCENE" --from "$state" --out "$out" --threads "$t" --quiet \
+    if ! measured "$out.log" "$bin" run "$SCENE" --from "$state" --out "$out" --threads "$t" --quiet \
             --set engine.max_steps="$max_steps"; then
-        echo "peer_triaxial: pendular failed (threads=$t round=$r); log:" >&2
+        echo "peer_triaxial: $label failed (threads=$t round=$r); log:" >&2
         tail -n 20 "$out.log" >&2
         failed=1; return
     fi
-    "$PY" - "$out/run.h5" "$N" "$t" "$r" "$(other_pct "$out.log")" >>"$results" <<'EOF' || { echo "peer_triaxial: cannot read $out/run.h5" >&2; failed=1; }
+    "$PY" - "$out/run.h5" "$N" "$t" "$r" "$(other_pct "$out.log")" "$label" >>"$results" <<'EOF' || { echo "peer_triaxial: cannot read $out/run.h5" >&2; failed=1; }
 import sys, h5py
 path, n, t, r, other = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+label = sys.argv[6]
 with h5py.File(path, "r") as f:
     names = [k for k in f["stages"].keys() if k.endswith("_triaxial")]
     if not names:
@@ -166,7 +178,7 @@ with open(path + ".dt", "w") as fdt:
     fdt.write(repr(dt) + "\n")
 if thr != t:
     sys.stderr.write("peer_triaxial: warning: pendular reports threads=%d, asked %d\n" % (thr, t))
-print("pendular\t%d\t%d\t%d\t%d\t%.6f\t%.6g\t-\t-\t%s" % (thr, r, n, steps, wall, n * steps / wall, other))
+print("%s\t%d\t%d\t%d\t%d\t%.6f\t%.6g\t-\t-\t%s" % (label, thr, r, n, steps, wall, n * steps / wall, other))
 EOF
     local dt got
     dt=$(cat "$out/run.h5.dt" 2>/dev/null || echo nan)
@@ -197,6 +209,10 @@ EOF
 
 for r in $(seq 1 "$REPEATS"); do
     for t in 1 2; do
+        if [ -n "$baseline" ]; then
+            echo "peer_triaxial: round $r/$REPEATS threads=$t: baseline ..." >&2
+            run_pendular "$t" "$r" "$baseline" baseline
+        fi
         if [ $have_pendular = 1 ]; then
             echo "peer_triaxial: round $r/$REPEATS threads=$t: pendular ..." >&2
             run_pendular "$t" "$r"
@@ -235,6 +251,10 @@ print("  pendular/YADE, 1 thread : %s   (target >= 10)" % ratio(("pendular", 1),
 print("  pendular/YADE, 2 threads: %s" % ratio(("pendular", 2), ("yade", 2)))
 print("  pendular 2 threads/1    : %s   (target >= 1.7)" % ratio(("pendular", 2), ("pendular", 1)))
 print("  YADE 2 threads/1        : %s" % ratio(("yade", 2), ("yade", 1)))
+if ("baseline", 1) in best:
+    print("  pendular/baseline, 1 thread : %s" % ratio(("pendular", 1), ("baseline", 1)))
+    print("  pendular/baseline, 2 threads: %s" % ratio(("pendular", 2), ("baseline", 2)))
+    print("  baseline/YADE, 1 thread     : %s" % ratio(("baseline", 1), ("yade", 1)))
 if not have_pendular:
     print("  (pendular not built: ratios unavailable)")
 print()
