@@ -158,10 +158,9 @@ template <bool Wet> void Simulation::compute_pair_forces() {
           // meniscus, may form a stretched one, or just separated): the force at Un = 0
           // while in contact (eq. CapillaryForce), 0 once the bridge is gone or if none
           // formed.
-          const std::uint32_t j = second[p];
-          const double fcap =
-              physics::meniscus_force(*table, rad[i], rad[j], L.distance[q] - (rad[i] + rad[j]),
-                                      stretched, meniscus[p], meniscus_profile[p]);
+          const double ri = L.radius_i[q], rj = L.radius_j[q];
+          const double fcap = physics::meniscus_force(*table, ri, rj, L.distance[q] - (ri + rj),
+                                                      stretched, meniscus[p], meniscus_profile[p]);
           if (L.normal_force[q] > 0.0) { // touching
             f -= fcap * Vec3(L.nx[q], L.ny[q], L.nz[q]);
             block_slip += L.slip[q];
@@ -170,8 +169,8 @@ template <bool Wet> void Simulation::compute_pair_forces() {
             if (!(fcap > 0.0)) continue; // no force on this pair
             // Attractive, along the centre line: j pulled towards i; no torque.
             f = -(fcap / L.distance[q]) * Vec3(L.dx[q], L.dy[q], L.dz[q]);
-            torque_i = rad[i] * Vec3::Zero();
-            torque_j = rad[j] * Vec3::Zero();
+            torque_i.setZero();
+            torque_j.setZero();
           }
         } else {
           if (!(L.normal_force[q] > 0.0)) continue; // just separated: no force

@@ -72,6 +72,7 @@ Golden run(int seed) {
 
 TEST(Regression, SmallDryTriaxialMatchesRecordedValues) {
   constexpr int kFirstSeed = 101, kSeeds = 8;
+  constexpr int kReferenceSeeds = 32; // seeds 1–32 of the reference above
   Golden mean{};
   for (int seed = kFirstSeed; seed < kFirstSeed + kSeeds; ++seed) {
     const Golden g = run(seed);
@@ -79,7 +80,7 @@ TEST(Regression, SmallDryTriaxialMatchesRecordedValues) {
     mean.q_peak += g.q_peak / kSeeds;
     mean.phi_deg += g.phi_deg / kSeeds;
   }
-  const double spread = 3.0 * std::sqrt(1.0 / kSeeds + 1.0 / 32.0); // in units of σ
+  const double spread = 3.0 * std::sqrt(1.0 / kSeeds + 1.0 / kReferenceSeeds); // in units of σ
   EXPECT_NEAR(mean.porosity, 0.42492, spread * 0.00270);
   EXPECT_NEAR(mean.q_peak, 18029, spread * 1391);
   EXPECT_NEAR(mean.phi_deg, 28.23, spread * 1.24);
