@@ -57,16 +57,30 @@ struct PairLanes {
 
   /// Contact kinematics and the elastic-Coulomb law (eqs. Kn, Kt, E) on lanes [0, count).
   /// Reads the gathered columns; writes the results and normal_force.
+  ///
+  /// Three loops, cut after each square root and quotient that the next statements wait
+  /// for: one loop holding the whole law was about 300 instructions per four lanes, more
+  /// than the processor's reorder window, so the latencies of its four square roots and
+  /// quotients in a row added up, chunk after chunk. The cut loops pass values through
+  /// the result columns (normal, distance, trial shear) and recompute the few cheap ones
+  /// (overlap, arms, touch test) with the same operations, so the bits do not change.
   void evaluate(std::size_t count, double stiffness_ratio, double friction_coefficient, double dt) {
+    // Normal and distance.
 #pragma omp simd
     for (std::size_t q = 0; q < count; ++q) {
       const double dist2 = (dx[q] * dx[q] + dy[q] * dy[q]) + dz[q] * dz[q];
-      const double reach = radius_i[q] + radius_j[q];
-      // Un = 0 counts as contact (U_creation = 0).
-      const bool touch = !(dist2 > reach * reach);
       const double dist = std::sqrt(dist2);
-      const double ux = dx[q] / dist, uy = dy[q] / dist, uz = dz[q] / dist;
-      const double un = dist - reach;
+      nx[q] = dx[q] / dist;
+      ny[q] = dy[q] / dist;
+      nz[q] = dz[q] / dist;
+      distance[q] = dist;
+    }
+    // Relative motion of the contact points; the shear force carried into the contact plane
+    // plus its elastic increment (trial shear, in the shear columns).
+#pragma omp simd
+    for (std::size_t q = 0; q < count; ++q) {
+      const double ux = nx[q], uy = ny[q], uz = nz[q];
+      const double un = distance[q] - (radius_i[q] + radius_j[q]);
       // Contact point in the middle of the overlap.
       const double ai = radius_i[q] + 0.5 * un, aj = radius_j[q] + 0.5 * un;
       // Velocities of the two contact points: v + arm·(ω × n) on i, v − arm·(ω × n) on j.
@@ -81,19 +95,33 @@ struct PairLanes {
       const double vtx = rx - rn * ux, vty = ry - rn * uy, vtz = rz - rn * uz;
       const double spin =
           0.5 * (((wix[q] + wjx[q]) * ux + (wiy[q] + wjy[q]) * uy) + (wiz[q] + wjz[q]) * uz);
-      double sx = tx[q], sy = ty[q], sz = tz[q], fn, dissipation;
-      physics::elastic_coulomb_lane(ux, uy, uz, un, vtx, vty, vtz, spin, kn[q], stiffness_ratio,
-                                    friction_coefficient, dt, sx, sy, sz, fn, dissipation);
+      double sx = tx[q], sy = ty[q], sz = tz[q];
+      physics::carry_shear_lane(ux, uy, uz, vtx, vty, vtz, spin, stiffness_ratio * kn[q], dt, sx,
+                                sy, sz);
+      shear_x[q] = sx;
+      shear_y[q] = sy;
+      shear_z[q] = sz;
+    }
+    // Coulomb limit, forces and torques; a lane that does not touch keeps no elastic force.
+#pragma omp simd
+    for (std::size_t q = 0; q < count; ++q) {
+      const double ux = nx[q], uy = ny[q], uz = nz[q];
+      const double dist2 = (dx[q] * dx[q] + dy[q] * dy[q]) + dz[q] * dz[q];
+      const double reach = radius_i[q] + radius_j[q];
+      // Un = 0 counts as contact (U_creation = 0).
+      const bool touch = !(dist2 > reach * reach);
+      const double un = distance[q] - reach;
+      const double ai = radius_i[q] + 0.5 * un, aj = radius_j[q] + 0.5 * un;
+      const double fn = -kn[q] * un; // eq. Kn, repulsive magnitude
+      double sx = shear_x[q], sy = shear_y[q], sz = shear_z[q], dissipation;
+      physics::coulomb_limit_lane(fn, stiffness_ratio * kn[q], friction_coefficient, sx, sy, sz,
+                                  dissipation);
       // Not touching: no elastic force, and the shear is forgotten.
       const bool separated = normal_force[q] != 0.0;
       shear_x[q] = touch ? sx : (separated ? 0.0 : tx[q]);
       shear_y[q] = touch ? sy : (separated ? 0.0 : ty[q]);
       shear_z[q] = touch ? sz : (separated ? 0.0 : tz[q]);
       normal_force[q] = touch ? std::max(fn, std::numeric_limits<double>::min()) : 0.0;
-      nx[q] = ux;
-      ny[q] = uy;
-      nz[q] = uz;
-      distance[q] = dist;
       const double gx = fn * ux + sx, gy = fn * uy + sy, gz = fn * uz + sz;
       fx[q] = gx;
       fy[q] = gy;

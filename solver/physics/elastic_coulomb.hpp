@@ -62,20 +62,19 @@ struct ContactForce {
 
 /// The law on plain components for one overlapping pair (Un ≤ 0), written without jumps
 /// (every branch of the law is a select) so that the DEM step evaluates it on SIMD lanes
-/// over a chunk of pairs (engine/pair_lanes.hpp). Inputs: unit normal n (i to j), Un, the
-/// tangential relative velocity vt, the spin about the normal, kn, α, tan φc, dt; in/out: the
-/// shear force (t_x, t_y, t_z) on j. Outputs: the elastic normal magnitude and the slip
-/// dissipation. Operations and their order are those of the law written as Vec3
-/// statements (kept as the reference in tests/unit/test_pair_lanes.cpp, which checks that
-/// both give the same bits).
-inline void elastic_coulomb_lane(double nx, double ny, double nz, double separation, double vtx,
-                                 double vty, double vtz, double spin, double kn,
-                                 double stiffness_ratio, double friction_coefficient, double dt,
-                                 double& tx, double& ty, double& tz, double& normal_force,
-                                 double& slip_dissipation) {
-  const double kt = stiffness_ratio * kn;
-  const double fn = -kn * separation; // eq. Kn, repulsive magnitude
-
+/// over a chunk of pairs (engine/pair_lanes.hpp). It comes in two parts, which the lanes run
+/// as separate loops (each short enough for the processor to overlap the square roots and
+/// quotients of several chunks of lanes): the shear force carried into the current contact
+/// plane plus the elastic increment, then the Coulomb limit. Operations and their order are
+/// those of the law written as Vec3 statements (kept as the reference in
+/// tests/unit/test_pair_lanes.cpp, which checks that both give the same bits).
+///
+/// Part 1. Inputs: unit normal n (i to j), the tangential relative velocity vt, the spin
+/// about the normal, kt = α·Kn, dt; in/out: the shear force (t_x, t_y, t_z) on j, out as the
+/// trial force before the Coulomb limit.
+inline void carry_shear_lane(double nx, double ny, double nz, double vtx, double vty, double vtz,
+                             double spin, double kt, double dt, double& tx, double& ty,
+                             double& tz) {
   // Carry the shear force into the current contact plane: remove its normal component
   // (the plane turned with the pair) keeping its length, then twist it with the pair by
   // ω_n·dt about n. A zero force stays zero: its rotated candidate (a 0/0 quotient) is
@@ -91,10 +90,17 @@ inline void elastic_coulomb_lane(double nx, double ny, double nz, double separat
   const double cx = ny * qz - nz * qy, cy = nz * qx - nx * qz, cz = nx * qy - ny * qx;
   const bool carried = len2 > 0.0;
   const double ktdt = kt * dt; // eq. Kt: dFt = −Kt·dUt
-  double sx = (carried ? qx + cx * twist : tx) - ktdt * vtx;
-  double sy = (carried ? qy + cy * twist : ty) - ktdt * vty;
-  double sz = (carried ? qz + cz * twist : tz) - ktdt * vtz;
+  const double sx = (carried ? qx + cx * twist : tx) - ktdt * vtx;
+  const double sy = (carried ? qy + cy * twist : ty) - ktdt * vty;
+  const double sz = (carried ? qz + cz * twist : tz) - ktdt * vtz;
+  tx = sx, ty = sy, tz = sz;
+}
 
+/// Part 2. Inputs: the elastic normal magnitude fn = Kn·(−Un) (eq. Kn), kt, tan φc; in/out:
+/// the trial shear force, out limited to |Ft| ≤ tan φc·fn; out: the slip dissipation.
+inline void coulomb_limit_lane(double fn, double kt, double friction_coefficient, double& tx,
+                               double& ty, double& tz, double& slip_dissipation) {
+  const double sx = tx, sy = ty, sz = tz;
   const double ft_max = friction_coefficient * fn; // Coulomb limit on the elastic part
   const double ft_len = std::sqrt((sx * sx + sy * sy) + sz * sz);
   const bool slips = ft_len > ft_max;
@@ -105,6 +111,18 @@ inline void elastic_coulomb_lane(double nx, double ny, double nz, double separat
   tx = slips ? sx * cut : sx;
   ty = slips ? sy * cut : sy;
   tz = slips ? sz * cut : sz;
+}
+
+/// Both parts for one pair: also returns the elastic normal magnitude.
+inline void elastic_coulomb_lane(double nx, double ny, double nz, double separation, double vtx,
+                                 double vty, double vtz, double spin, double kn,
+                                 double stiffness_ratio, double friction_coefficient, double dt,
+                                 double& tx, double& ty, double& tz, double& normal_force,
+                                 double& slip_dissipation) {
+  const double kt = stiffness_ratio * kn;
+  const double fn = -kn * separation; // eq. Kn, repulsive magnitude
+  carry_shear_lane(nx, ny, nz, vtx, vty, vtz, spin, kt, dt, tx, ty, tz);
+  coulomb_limit_lane(fn, kt, friction_coefficient, tx, ty, tz, slip_dissipation);
   normal_force = fn;
 }
 
