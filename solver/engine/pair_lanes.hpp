@@ -47,6 +47,10 @@ struct PairLanes {
   alignas(64) double shear_x[kLanes], shear_y[kLanes], shear_z[kLanes];
   alignas(64) double nx[kLanes], ny[kLanes], nz[kLanes]; // unit normal i → j
   alignas(64) double distance[kLanes];                   // m
+  // Between the loops of evaluate: sliding velocity of j's contact point relative to i's, in
+  // the contact plane (m/s), and the pair's mean spin about the normal (rad/s).
+  alignas(64) double slide_x[kLanes], slide_y[kLanes], slide_z[kLanes];
+  alignas(64) double spin[kLanes];
   alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes]; // contact force on j, N
   // Torques of the shear force, arm · (−(n × Ft)), the arm from each centre to the contact
   // point in the middle of the overlap, N·m.
@@ -58,12 +62,13 @@ struct PairLanes {
   /// Contact kinematics and the elastic-Coulomb law (eqs. Kn, Kt, E) on lanes [0, count).
   /// Reads the gathered columns; writes the results and normal_force.
   ///
-  /// Three loops, cut after each square root and quotient that the next statements wait
+  /// Five loops, cut after each square root and quotient that the next statements wait
   /// for: one loop holding the whole law was about 300 instructions per four lanes, more
   /// than the processor's reorder window, so the latencies of its four square roots and
   /// quotients in a row added up, chunk after chunk. The cut loops pass values through
-  /// the result columns (normal, distance, trial shear) and recompute the few cheap ones
-  /// (overlap, arms, touch test) with the same operations, so the bits do not change.
+  /// columns (normal, distance, sliding velocity, trial and final shear) and recompute the
+  /// few cheap ones (overlap, arms, touch test) with the same operations, so the bits do not
+  /// change.
   void evaluate(std::size_t count, double stiffness_ratio, double friction_coefficient, double dt) {
     // Normal and distance.
 #pragma omp simd
@@ -75,8 +80,7 @@ struct PairLanes {
       nz[q] = dz[q] / dist;
       distance[q] = dist;
     }
-    // Relative motion of the contact points; the shear force carried into the contact plane
-    // plus its elastic increment (trial shear, in the shear columns).
+    // Relative motion of the contact points: sliding velocity and spin about the normal.
 #pragma omp simd
     for (std::size_t q = 0; q < count; ++q) {
       const double ux = nx[q], uy = ny[q], uz = nz[q];
@@ -92,36 +96,50 @@ struct PairLanes {
       const double vcjz = vjz[q] - aj * (wjx[q] * uy - wjy[q] * ux);
       const double rx = vcjx - vcix, ry = vcjy - vciy, rz = vcjz - vciz;
       const double rn = (rx * ux + ry * uy) + rz * uz;
-      const double vtx = rx - rn * ux, vty = ry - rn * uy, vtz = rz - rn * uz;
-      const double spin =
-          0.5 * (((wix[q] + wjx[q]) * ux + (wiy[q] + wjy[q]) * uy) + (wiz[q] + wjz[q]) * uz);
+      slide_x[q] = rx - rn * ux;
+      slide_y[q] = ry - rn * uy;
+      slide_z[q] = rz - rn * uz;
+      spin[q] = 0.5 * (((wix[q] + wjx[q]) * ux + (wiy[q] + wjy[q]) * uy) + (wiz[q] + wjz[q]) * uz);
+    }
+    // The shear force carried into the contact plane plus its elastic increment (trial
+    // shear, in the shear columns).
+#pragma omp simd
+    for (std::size_t q = 0; q < count; ++q) {
       double sx = tx[q], sy = ty[q], sz = tz[q];
-      physics::carry_shear_lane(ux, uy, uz, vtx, vty, vtz, spin, stiffness_ratio * kn[q], dt, sx,
-                                sy, sz);
+      physics::carry_shear_lane(nx[q], ny[q], nz[q], slide_x[q], slide_y[q], slide_z[q], spin[q],
+                                stiffness_ratio * kn[q], dt, sx, sy, sz);
       shear_x[q] = sx;
       shear_y[q] = sy;
       shear_z[q] = sz;
     }
-    // Coulomb limit, forces and torques; a lane that does not touch keeps no elastic force.
+    // Coulomb limit; a lane that does not touch keeps no elastic force and forgets its shear
+    // if it just separated.
 #pragma omp simd
     for (std::size_t q = 0; q < count; ++q) {
-      const double ux = nx[q], uy = ny[q], uz = nz[q];
       const double dist2 = (dx[q] * dx[q] + dy[q] * dy[q]) + dz[q] * dz[q];
       const double reach = radius_i[q] + radius_j[q];
       // Un = 0 counts as contact (U_creation = 0).
       const bool touch = !(dist2 > reach * reach);
-      const double un = distance[q] - reach;
-      const double ai = radius_i[q] + 0.5 * un, aj = radius_j[q] + 0.5 * un;
-      const double fn = -kn[q] * un; // eq. Kn, repulsive magnitude
+      const double fn = -kn[q] * (distance[q] - reach); // eq. Kn, repulsive magnitude
       double sx = shear_x[q], sy = shear_y[q], sz = shear_z[q], dissipation;
       physics::coulomb_limit_lane(fn, stiffness_ratio * kn[q], friction_coefficient, sx, sy, sz,
                                   dissipation);
-      // Not touching: no elastic force, and the shear is forgotten.
       const bool separated = normal_force[q] != 0.0;
       shear_x[q] = touch ? sx : (separated ? 0.0 : tx[q]);
       shear_y[q] = touch ? sy : (separated ? 0.0 : ty[q]);
       shear_z[q] = touch ? sz : (separated ? 0.0 : tz[q]);
       normal_force[q] = touch ? std::max(fn, std::numeric_limits<double>::min()) : 0.0;
+      slip[q] = touch ? dissipation : 0.0;
+    }
+    // Contact force and the torques of its shear part (used on touching lanes only).
+#pragma omp simd
+    for (std::size_t q = 0; q < count; ++q) {
+      const double ux = nx[q], uy = ny[q], uz = nz[q];
+      const double reach = radius_i[q] + radius_j[q];
+      const double un = distance[q] - reach;
+      const double ai = radius_i[q] + 0.5 * un, aj = radius_j[q] + 0.5 * un;
+      const double fn = -kn[q] * un;
+      const double sx = shear_x[q], sy = shear_y[q], sz = shear_z[q];
       const double gx = fn * ux + sx, gy = fn * uy + sy, gz = fn * uz + sz;
       fx[q] = gx;
       fy[q] = gy;
@@ -133,7 +151,6 @@ struct PairLanes {
       torque_jx[q] = aj * cx;
       torque_jy[q] = aj * cy;
       torque_jz[q] = aj * cz;
-      slip[q] = touch ? dissipation : 0.0;
       force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
     }
   }
