@@ -55,6 +55,12 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
   for (std::size_t p = 0; p < m; ++p)
     if (line[p] != ~std::uint32_t(0)) ++cross_offset[second[p] + 1];
   for (std::size_t i = 0; i < particle_count; ++i) cross_offset[i + 1] += cross_offset[i];
+  second_sum.assign(second.begin(), second.end());
+  second_is_cross.assign(m, 0);
+  for (std::size_t p = 0; p < m; ++p)
+    if (line[p] != ~std::uint32_t(0)) second_sum[p] = line[p], second_is_cross[p] = 1;
+  candidate.clear(); // selected by the next dry step
+  block_candidate_offset.assign(blocks + 1, 0);
   cross_slot.assign(cross_offset[particle_count], 0);
   cross_owner.assign(cross_offset[particle_count], 0);
   std::vector<std::uint32_t> fill(cross_offset.begin(), cross_offset.end() - 1);
@@ -63,6 +69,22 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
       cross_owner[fill[second[p]]] = second[p];
       cross_slot[fill[second[p]]++] = line[p];
     }
+}
+
+void ContactStore::select_candidates(const Particles& p, double gap) {
+  const std::size_t blocks = block_pair_offset.empty() ? 0 : block_pair_offset.size() - 1;
+  candidate.clear();
+  block_candidate_offset.assign(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    block_candidate_offset[b] = std::uint32_t(candidate.size());
+    for (std::size_t k = block_pair_offset[b]; k < block_pair_offset[b + 1]; ++k) {
+      const std::uint32_t i = first[k], j = second[k];
+      const double reach = p.radius[i] + p.radius[j] + gap;
+      if ((p.position[j] - p.position[i]).squaredNorm() < reach * reach || normal_force[k] != 0.0)
+        candidate.push_back(std::uint32_t(k));
+    }
+  }
+  block_candidate_offset[blocks] = std::uint32_t(candidate.size());
 }
 
 std::size_t ContactStore::touching_count() const {

@@ -10,6 +10,7 @@
 // both spheres when both lie in the block (85% of the pairs of a Morton-ordered packing);
 // the other pairs are added to their `second` sphere afterwards from the per-particle
 // cross lists (CSR), in pair order.
+#include "engine/particles.hpp"
 #include "engine/vec.hpp"
 #include "physics/capillary_law.hpp"
 #include "physics/elastic_coulomb.hpp"
@@ -60,6 +61,18 @@ struct ContactStore {
   std::vector<std::uint32_t> cross_offset;
   std::vector<std::uint32_t> cross_slot;
   std::vector<std::uint32_t> cross_owner;
+  // Per pair, where its force and torque on the second sphere go: that sphere's own sums
+  // (second_sum is the sphere) or, for a cross-block pair, its line of cross_result
+  // (second_sum is the line).
+  std::vector<std::uint32_t> second_sum;
+  std::vector<std::uint8_t> second_is_cross;
+
+  // Contact candidates of a dry step, ascending: the pairs whose surfaces are closer than
+  // the gap given to select_candidates, and those touching at the last evaluation (they
+  // must go through the law once more to forget their shear). Block b's candidates are
+  // [block_candidate_offset[b], block_candidate_offset[b+1]).
+  std::vector<std::uint32_t> candidate;
+  std::vector<std::uint32_t> block_candidate_offset;
 
   std::size_t size() const { return first.size(); }
 
@@ -67,6 +80,8 @@ struct ContactStore {
   /// the cross lists.
   void replace_pairs(std::vector<std::uint32_t>&& new_first,
                      std::vector<std::uint32_t>&& new_second, std::size_t particle_count);
+  /// Selects the contact candidates at the current positions (one pass over the list).
+  void select_candidates(const Particles& p, double gap);
   /// Allocates the capillary slot (all pairs without meniscus); kept over rebuilds.
   void enable_menisci() {
     if (!menisci_enabled) meniscus.assign(first.size(), 0);

@@ -6,17 +6,28 @@
 
 namespace pendular {
 
-bool NeighbourGrid::needs_rebuild(const Particles& p) const {
-  if (reference_.size() != p.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
-  // max is order-independent, so the reduction is deterministic.
+NeighbourGrid::Staleness NeighbourGrid::staleness(const Particles& p, bool with_candidates) const {
   const std::size_t n = p.size();
-  int moved = 0;
+  if (reference_.size() != n) return {true, true};
+  with_candidates = with_candidates && candidate_reference_.size() == n;
+  const double limit2 = 0.25 * skin_ * skin_;
+  // 0.45 rather than 0.5 of the gap: a margin for the round-off of the distances compared.
+  const double gap = candidate_gap(), candidate_limit2 = (0.45 * gap) * (0.45 * gap);
+  // An "or" is order-independent, so the reduction is deterministic.
+  int moved = 0, candidate_moved = 0;
   const long long count = static_cast<long long>(n);
+  if (with_candidates) {
+#pragma omp parallel for schedule(static) reduction(| : moved, candidate_moved)
+    for (long long i = 0; i < count; ++i) {
+      moved |= (p.position[i] - reference_[i]).squaredNorm() > limit2;
+      candidate_moved |= (p.position[i] - candidate_reference_[i]).squaredNorm() > candidate_limit2;
+    }
+  } else {
 #pragma omp parallel for schedule(static) reduction(| : moved)
-  for (long long i = 0; i < count; ++i)
-    moved |= (p.position[i] - reference_[i]).squaredNorm() > limit2;
-  return moved != 0;
+    for (long long i = 0; i < count; ++i)
+      moved |= (p.position[i] - reference_[i]).squaredNorm() > limit2;
+  }
+  return {moved != 0, !with_candidates || moved != 0 || candidate_moved != 0};
 }
 
 void NeighbourGrid::build(const Particles& p, std::vector<std::uint32_t>& first,
@@ -25,6 +36,7 @@ void NeighbourGrid::build(const Particles& p, std::vector<std::uint32_t>& first,
   first.clear();
   second.clear();
   reference_ = p.position;
+  candidate_reference_.clear(); // a new list needs a new selection
   ++builds_;
   if (n == 0) return;
 

@@ -5,6 +5,12 @@
 // gained at most `skin` on each other), so it is rebuilt only when that happens.
 // `reach` is how far beyond contact the physics acts (0 dry; the largest rupture
 // distance when menisci exist).
+//
+// A dry step needs less than the list: only the pairs that can touch soon. The grid also
+// keeps the validity of that finer selection (ContactStore::select_candidates: the pairs
+// closer than candidate_gap(), a sixth of the skin), by the same argument with
+// 0.45·candidate_gap(): most list pairs of a dense packing are never looked at between two
+// selections, and a selection is one pass over the list.
 #include "engine/particles.hpp"
 #include <cstdint>
 #include <vector>
@@ -25,21 +31,38 @@ public:
     skin_ = skin;
     invalidate();
   }
-  void invalidate() { reference_.clear(); }
+  void invalidate() {
+    reference_.clear();
+    candidate_reference_.clear();
+  }
 
-  /// True when some particle moved more than skin/2 since the last build.
-  bool needs_rebuild(const Particles& p) const;
+  /// Surface gap below which a list pair is a contact candidate (dry steps), m.
+  double candidate_gap() const { return skin_ / 6.0; }
+
+  struct Staleness {
+    bool list;       // some particle moved more than skin/2 since the last build
+    bool candidates; // ... more than 0.45·candidate_gap() since the last candidate selection
+  };
+  /// Both checks in one pass over the particles (`candidates` false unless asked for).
+  Staleness staleness(const Particles& p, bool with_candidates) const;
+  bool needs_rebuild(const Particles& p) const { return staleness(p, false).list; }
+  /// Records the positions at which the candidates were selected.
+  void candidates_selected(const Particles& p) {
+    candidate_reference_ = p.position;
+    ++candidate_selections_;
+  }
 
   /// Sorted candidate pairs (first < second) with |xj − xi| < Ri + Rj + reach + skin.
   void build(const Particles& p, std::vector<std::uint32_t>& first,
              std::vector<std::uint32_t>& second);
 
   std::uint64_t builds() const { return builds_; }
+  std::uint64_t candidate_selections() const { return candidate_selections_; }
 
 private:
   double skin_, reach_;
-  std::vector<Vec3> reference_;
-  std::uint64_t builds_ = 0;
+  std::vector<Vec3> reference_, candidate_reference_;
+  std::uint64_t builds_ = 0, candidate_selections_ = 0;
 };
 
 /// Brute-force O(N²) reference of NeighbourGrid::build (tests only).

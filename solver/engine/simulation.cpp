@@ -19,10 +19,16 @@ void Simulation::prepare() {
 }
 
 void Simulation::step() {
-  if (grid.needs_rebuild(particles)) {
+  const bool dry = !capillary;
+  const NeighbourGrid::Staleness stale = grid.staleness(particles, dry);
+  if (stale.list) {
     std::vector<std::uint32_t> f, s;
     grid.build(particles, f, s);
     contacts.replace_pairs(std::move(f), std::move(s), particles.size());
+  }
+  if (dry && stale.candidates) {
+    contacts.select_candidates(particles, grid.candidate_gap());
+    grid.candidates_selected(particles);
   }
   if (contacts.normal_stiffness.size() != contacts.size() ||
       contacts.stiffness_young != contact_law.young_modulus) { // per-pair constants (eq. E)
@@ -99,35 +105,35 @@ template <bool Wet> void Simulation::compute_pair_forces() {
               ContactStore::kNoForce);
     PairLanes L; // on the thread's stack, 20 KB
     double block_slip = 0.0, block_force = 0.0;
-    std::size_t slot = c.block_cross_offset[b]; // cross lines are in pair order
-    std::size_t k = c.block_pair_offset[b];
-    const std::size_t end = c.block_pair_offset[b + 1];
-    while (k < end) {
+    // A dry step looks at its contact candidates only (the pairs that can touch before the
+    // next selection, ContactStore::select_candidates); a wet one at every pair of the list.
+    const std::uint32_t* const candidate = c.candidate.data();
+    const std::uint32_t* const second_sum = c.second_sum.data();
+    const std::uint8_t* const second_is_cross = c.second_is_cross.data();
+    std::size_t at = Wet ? c.block_pair_offset[b] : c.block_candidate_offset[b];
+    const std::size_t end = Wet ? c.block_pair_offset[b + 1] : c.block_candidate_offset[b + 1];
+    while (at < end) {
       // Gather the next kLanes pairs that carry a force or must forget one: touching
       // (Un = 0 touches, U_creation = 0), touching until this step (the lanes forget their
       // shear), or (wet) held by a meniscus. Any other pair adds nothing to any sum, so
       // leaving it out keeps the order of every sum. Every candidate's geometry goes into
-      // lane `count`, which only a kept pair keeps: a dense packing's one-in-three
-      // non-touching pairs would mispredict a branch.
+      // lane `count`, which only a kept pair keeps: a dense packing's one-in-six
+      // non-touching candidates would mispredict a branch.
       std::size_t count = 0;
-      for (; k < end && count < PairLanes::kLanes; ++k) {
+      for (; at < end && count < PairLanes::kLanes; ++at) {
+        const std::size_t k = Wet ? at : candidate[at];
         const std::uint32_t i = first[k], j = second[k];
         const Vec3 d = x[j] - x[i];
         const double reach = rad[i] + rad[j];
         bool keep = !(d.squaredNorm() > reach * reach) | (normal_force[k] != 0.0);
         if constexpr (Wet) keep = keep | (meniscus[k] != 0) | stretched;
-        const bool cross = j >= p_end;
         const std::size_t q = count;
         count += keep;
         L.pair[q] = std::uint32_t(k);
         L.dx[q] = d.x(), L.dy[q] = d.y(), L.dz[q] = d.z();
         L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
-        // cross ? slot : j through a mask: GCC compiles the select to a jump, which would
-        // mispredict (15% of the pairs are cross pairs, in no regular pattern).
-        const std::uint32_t mask = 0u - std::uint32_t(cross);
-        L.second_sum[q] = j ^ ((j ^ std::uint32_t(slot)) & mask);
-        L.second_is_cross[q] = cross;
-        slot += cross;
+        L.second_sum[q] = second_sum[k];
+        L.second_is_cross[q] = second_is_cross[k];
       }
       // The kept lanes' motion and history.
       for (std::size_t q = 0; q < count; ++q) {

@@ -1,5 +1,6 @@
 // The cell-grid Verlet list equals the brute-force O(N²) list, and stays a superset of
 // all touching pairs as particles move between rebuilds (the skin/2 rule).
+#include "engine/contact_store.hpp"
 #include "engine/neighbour_grid.hpp"
 #include <gtest/gtest.h>
 #include <random>
@@ -57,4 +58,55 @@ TEST(NeighbourGrid, ListCoversEveryTouchingPairBetweenRebuilds) {
   }
   EXPECT_GT(rebuilds, 5);   // the rule triggered
   EXPECT_LT(rebuilds, 200); // and not every time
+}
+
+// The dry step's contact candidates (pairs closer than candidate_gap() at their selection,
+// plus those touching at the last evaluation) must hold every touching pair until the
+// finer rule (0.45·candidate_gap() of motion) asks for a new selection: a pair left out
+// would lose its force without any error.
+TEST(NeighbourGrid, CandidatesCoverEveryTouchingPairBetweenSelections) {
+  Particles p = random_cloud(800, 1.0, 0.02, 0.04, 7);
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> step(0.0, 0.0001);
+  NeighbourGrid g(0.01, 0.0);
+  ContactStore c;
+  std::vector<std::uint32_t> bf, bs;
+  int rebuilds = 0, selections = 0;
+  std::size_t candidates = 0;
+  for (int it = 0; it < 300; ++it) {
+    const NeighbourGrid::Staleness stale = g.staleness(p, true);
+    if (stale.list) {
+      std::vector<std::uint32_t> f, s;
+      g.build(p, f, s);
+      c.replace_pairs(std::move(f), std::move(s), p.size());
+      ++rebuilds;
+    }
+    if (stale.candidates) {
+      c.select_candidates(p, g.candidate_gap());
+      g.candidates_selected(p);
+      ++selections;
+    }
+    candidates += c.candidate.size();
+    brute_force_pairs(p, 0.0, bf, bs); // pairs touching now
+    std::size_t at = 0;
+    for (std::size_t b = 0; b < bf.size(); ++b) {
+      auto before = [&](std::uint32_t k) {
+        return c.first[k] < bf[b] || (c.first[k] == bf[b] && c.second[k] < bs[b]);
+      };
+      while (at < c.candidate.size() && before(c.candidate[at])) ++at;
+      ASSERT_TRUE(at < c.candidate.size() && c.first[c.candidate[at]] == bf[b] &&
+                  c.second[c.candidate[at]] == bs[b])
+          << "touching pair " << bf[b] << "-" << bs[b] << " not a candidate at iteration " << it;
+    }
+    // What the step records: touching at this evaluation.
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const double reach = p.radius[c.first[k]] + p.radius[c.second[k]];
+      c.normal_force[k] =
+          (p.position[c.second[k]] - p.position[c.first[k]]).squaredNorm() <= reach * reach;
+    }
+    for (auto& x : p.position) x += Vec3(step(rng), step(rng), step(rng));
+  }
+  EXPECT_GT(selections, rebuilds + 10); // the finer rule triggered between rebuilds
+  EXPECT_LT(selections, 150);           // and not at every step
+  EXPECT_LT(candidates, 300 * c.size()); // fewer candidates than list pairs on average
 }
