@@ -263,10 +263,26 @@ void Simulation::sum_walls_and_integrate() {
       force[cross_owner[e]] += r.force_on_second; // −0.0 from a pair without force: adds nothing
       torque[cross_owner[e]] += r.torque_on_second;
     }
-    // Walls = infinite-radius limit of the normal law; frictionless, so no torque. On plain
-    // doubles: a Vec3 indexed by axis lived on the stack, and its stores and loads of
-    // different widths stalled.
+    // Walls = infinite-radius limit of the normal law; frictionless, so no torque. A first
+    // pass without jumps lists the spheres that touch a wall (about a fifth, in runs the
+    // branch predictor could not learn: six tests per sphere mispredicted); the second
+    // adds their wall forces in sphere order, on plain doubles (a Vec3 indexed by axis lived
+    // on the stack, and its stores and loads of different widths stalled).
+    std::uint32_t at_wall[parallel::kBlock];
+    std::size_t touching_walls = 0;
     for (std::size_t p = begin; p < end; ++p) {
+      const double* const xp = position[p].data();
+      const double rp = radius[p];
+      double closest = (xp[0] - lower[0]) - rp; // the same overlaps as below, so the same tests
+      for (int a = 0; a < 3; ++a) {
+        closest = std::min(closest, (xp[a] - lower[a]) - rp);
+        closest = std::min(closest, (upper[a] - xp[a]) - rp);
+      }
+      at_wall[touching_walls] = std::uint32_t(p);
+      touching_walls += closest < 0.0;
+    }
+    for (std::size_t w_at = 0; w_at < touching_walls; ++w_at) {
+      const std::size_t p = at_wall[w_at];
       double* const f = force[p].data();
       const double* const xp = position[p].data();
       const double rp = radius[p];
