@@ -1,7 +1,7 @@
 #pragma once
 // The pair loop's structure-of-arrays chunk. The step runs over its pairs in chunks of
 // kLanes pairs that carry a force or must forget one: a scalar gather skips the others and
-// copies what the contact law needs into the chunk's columns, one jump-free loop evaluates
+// copies what the contact law needs into the chunk's columns, jump-free loops evaluate
 // contact kinematics and the law on every lane at once (SIMD), and a scalar pass adds the
 // results to the spheres in pair order (engine/simulation.cpp). Lanes that do not touch (a
 // meniscus holding a pair apart, a pair that just separated) are evaluated too and their
@@ -39,7 +39,7 @@ struct PairLanes {
   // sphere's index), or the pair's line in ContactStore::cross_result (second sphere in a
   // later block; this is the line).
   std::uint32_t second_sum[kLanes];
-  bool second_is_cross[kLanes];
+  std::uint8_t second_is_cross[kLanes]; // 1: second_sum is a cross line
 
   // Results per pair.
   // New shear force on j: zero for pairs that just separated, the history for other

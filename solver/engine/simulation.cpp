@@ -264,10 +264,10 @@ void Simulation::sum_walls_and_integrate() {
       torque[cross_owner[e]] += r.torque_on_second;
     }
     // Walls = infinite-radius limit of the normal law; frictionless, so no torque. A first
-    // pass without jumps lists the spheres that touch a wall (about a fifth, in runs the
-    // branch predictor could not learn: six tests per sphere mispredicted); the second
-    // adds their wall forces in sphere order, on plain doubles (a Vec3 indexed by axis lived
-    // on the stack, and its stores and loads of different widths stalled).
+    // pass without jumps lists the spheres that touch a wall (a fifth of a dense sample, in runs
+    // the branch predictor could not learn: six tests per sphere mispredicted); the second adds
+    // their wall forces in sphere order, on plain doubles (a Vec3 indexed by axis lived on the
+    // stack, and its stores and loads of different widths stalled).
     std::uint32_t at_wall[parallel::kBlock];
     std::size_t touching_walls = 0;
     for (std::size_t p = begin; p < end; ++p) {
