@@ -60,6 +60,7 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
   for (std::size_t p = 0; p < m; ++p)
     if (line[p] != ~std::uint32_t(0)) second_sum[p] = line[p], second_is_cross[p] = 1;
   candidate.clear(); // selected by the next dry step
+  candidates_selected = false;
   block_candidate_offset.assign(blocks + 1, 0);
   cross_slot.assign(cross_offset[particle_count], 0);
   cross_owner.assign(cross_offset[particle_count], 0);
@@ -85,6 +86,7 @@ void ContactStore::select_candidates(const Particles& p, double gap) {
     }
   }
   block_candidate_offset[blocks] = std::uint32_t(candidate.size());
+  candidates_selected = true;
 }
 
 std::size_t ContactStore::touching_count() const {

@@ -73,6 +73,9 @@ struct ContactStore {
   // [block_candidate_offset[b], block_candidate_offset[b+1]).
   std::vector<std::uint32_t> candidate;
   std::vector<std::uint32_t> block_candidate_offset;
+  /// False from replace_pairs until select_candidates: a store whose pairs were replaced
+  /// (a new list, a loaded state) has no candidates yet, whatever the grid says.
+  bool candidates_selected = false;
 
   std::size_t size() const { return first.size(); }
 

@@ -26,7 +26,7 @@ void Simulation::step() {
     grid.build(particles, f, s);
     contacts.replace_pairs(std::move(f), std::move(s), particles.size());
   }
-  if (dry && stale.candidates) {
+  if (dry && (stale.candidates || !contacts.candidates_selected)) {
     contacts.select_candidates(particles, grid.candidate_gap());
     grid.candidates_selected(particles);
   }

@@ -148,6 +148,7 @@ void load_state(Simulation& sim, const std::string& path) {
   }
   sim.contacts = ContactStore{};
   sim.contacts.replace_pairs(std::move(first), std::move(second), n);
+  sim.grid.invalidate(); // the next step rebuilds the list at the loaded positions
   for (std::size_t k = 0; k < shear.size() && k < sim.contacts.size(); ++k)
     sim.contacts.friction[k].shear_force = shear[k];
   sim.contacts.normal_force = h5::read_doubles(s, "contact_normal_force");

@@ -79,9 +79,10 @@ TEST(NeighbourGrid, CandidatesCoverEveryTouchingPairBetweenSelections) {
       std::vector<std::uint32_t> f, s;
       g.build(p, f, s);
       c.replace_pairs(std::move(f), std::move(s), p.size());
+      EXPECT_FALSE(c.candidates_selected); // a new list has no candidates yet
       ++rebuilds;
     }
-    if (stale.candidates) {
+    if (stale.candidates || !c.candidates_selected) { // as Simulation::step
       c.select_candidates(p, g.candidate_gap());
       g.candidates_selected(p);
       ++selections;
@@ -106,7 +107,7 @@ TEST(NeighbourGrid, CandidatesCoverEveryTouchingPairBetweenSelections) {
     }
     for (auto& x : p.position) x += Vec3(step(rng), step(rng), step(rng));
   }
-  EXPECT_GT(selections, rebuilds + 10); // the finer rule triggered between rebuilds
-  EXPECT_LT(selections, 150);           // and not at every step
+  EXPECT_GT(selections, rebuilds + 10);  // the finer rule triggered between rebuilds
+  EXPECT_LT(selections, 150);            // and not at every step
   EXPECT_LT(candidates, 300 * c.size()); // fewer candidates than list pairs on average
 }
