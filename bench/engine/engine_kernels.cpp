@@ -44,12 +44,13 @@ const Simulation& packing() {
 void BM_Step(benchmark::State& state) {
   parallel::set_threads(static_cast<int>(state.range(0)));
   Simulation sim = packing();
-  const std::uint64_t builds = sim.grid.builds();
+  const std::uint64_t builds = sim.grid.builds(), selections = sim.grid.candidate_selections();
   for (auto _ : state) sim.step();
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       double(sim.particles.size()) * double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["contacts_per_particle"] = sim.coordination_number();
   state.counters["neighbour_builds"] = double(sim.grid.builds() - builds);
+  state.counters["candidate_selections"] = double(sim.grid.candidate_selections() - selections);
   parallel::set_threads(1);
 }
 BENCHMARK(BM_Step)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);

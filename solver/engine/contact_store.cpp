@@ -89,6 +89,19 @@ void ContactStore::select_candidates(const Particles& p, double gap) {
   candidates_selected = true;
 }
 
+void ContactStore::refresh(NeighbourGrid& grid, const Particles& p, bool candidates) {
+  const NeighbourGrid::Staleness stale = grid.staleness(p, candidates);
+  if (stale.list) {
+    std::vector<std::uint32_t> f, s;
+    grid.build(p, f, s);
+    replace_pairs(std::move(f), std::move(s), p.size());
+  }
+  if (candidates && (stale.candidates || !candidates_selected)) {
+    select_candidates(p, grid.candidate_gap());
+    grid.candidates_selected(p);
+  }
+}
+
 std::size_t ContactStore::touching_count() const {
   std::size_t n = 0;
   for (double f : normal_force) n += (f > 0.0);

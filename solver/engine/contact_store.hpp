@@ -10,6 +10,7 @@
 // both spheres when both lie in the block (85% of the pairs of a Morton-ordered packing);
 // the other pairs are added to their `second` sphere afterwards from the per-particle
 // cross lists (CSR), in pair order.
+#include "engine/neighbour_grid.hpp"
 #include "engine/particles.hpp"
 #include "engine/vec.hpp"
 #include "physics/capillary_law.hpp"
@@ -85,6 +86,10 @@ struct ContactStore {
                      std::vector<std::uint32_t>&& new_second, std::size_t particle_count);
   /// Selects the contact candidates at the current positions (one pass over the list).
   void select_candidates(const Particles& p, double gap);
+  /// What a step does first: rebuilds the pair list when the grid's skin/2 rule asks for it
+  /// (carrying history over) and, with `candidates` (dry steps), selects the candidates when
+  /// the finer rule asks for it or the list is new.
+  void refresh(NeighbourGrid& grid, const Particles& p, bool candidates);
   /// Allocates the capillary slot (all pairs without meniscus); kept over rebuilds.
   void enable_menisci() {
     if (!menisci_enabled) meniscus.assign(first.size(), 0);

@@ -36,7 +36,6 @@ void NeighbourGrid::build(const Particles& p, std::vector<std::uint32_t>& first,
   first.clear();
   second.clear();
   reference_ = p.position;
-  candidate_reference_.clear(); // a new list needs a new selection
   ++builds_;
   if (n == 0) return;
 

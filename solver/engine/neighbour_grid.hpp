@@ -31,10 +31,7 @@ public:
     skin_ = skin;
     invalidate();
   }
-  void invalidate() {
-    reference_.clear();
-    candidate_reference_.clear();
-  }
+  void invalidate() { reference_.clear(); }
 
   /// Surface gap below which a list pair is a contact candidate (dry steps), m.
   double candidate_gap() const { return skin_ / 6.0; }
@@ -43,7 +40,9 @@ public:
     bool list;       // some particle moved more than skin/2 since the last build
     bool candidates; // ... more than 0.45·candidate_gap() since the last candidate selection
   };
-  /// Both checks in one pass over the particles (`candidates` false unless asked for).
+  /// Both checks in one pass over the particles (`candidates` true unless asked for and a
+  /// selection was recorded for as many particles). A new list needs a new selection too:
+  /// ContactStore::refresh sees to that.
   Staleness staleness(const Particles& p, bool with_candidates) const;
   bool needs_rebuild(const Particles& p) const { return staleness(p, false).list; }
   /// Records the positions at which the candidates were selected.

@@ -19,17 +19,7 @@ void Simulation::prepare() {
 }
 
 void Simulation::step() {
-  const bool dry = !capillary;
-  const NeighbourGrid::Staleness stale = grid.staleness(particles, dry);
-  if (stale.list) {
-    std::vector<std::uint32_t> f, s;
-    grid.build(particles, f, s);
-    contacts.replace_pairs(std::move(f), std::move(s), particles.size());
-  }
-  if (dry && (stale.candidates || !contacts.candidates_selected)) {
-    contacts.select_candidates(particles, grid.candidate_gap());
-    grid.candidates_selected(particles);
-  }
+  contacts.refresh(grid, particles, /*candidates=*/!capillary); // a wet step uses the whole list
   if (contacts.normal_stiffness.size() != contacts.size() ||
       contacts.stiffness_young != contact_law.young_modulus) { // per-pair constants (eq. E)
     const double young = contact_law.young_modulus;
@@ -273,7 +263,7 @@ void Simulation::sum_walls_and_integrate() {
     for (std::size_t p = begin; p < end; ++p) {
       const double* const xp = position[p].data();
       const double rp = radius[p];
-      double closest = (xp[0] - lower[0]) - rp; // the same overlaps as below, so the same tests
+      double closest = std::numeric_limits<double>::infinity(); // the overlaps tested below
       for (int a = 0; a < 3; ++a) {
         closest = std::min(closest, (xp[a] - lower[a]) - rp);
         closest = std::min(closest, (upper[a] - xp[a]) - rp);

@@ -71,22 +71,9 @@ TEST(NeighbourGrid, CandidatesCoverEveryTouchingPairBetweenSelections) {
   NeighbourGrid g(0.01, 0.0);
   ContactStore c;
   std::vector<std::uint32_t> bf, bs;
-  int rebuilds = 0, selections = 0;
   std::size_t candidates = 0;
   for (int it = 0; it < 300; ++it) {
-    const NeighbourGrid::Staleness stale = g.staleness(p, true);
-    if (stale.list) {
-      std::vector<std::uint32_t> f, s;
-      g.build(p, f, s);
-      c.replace_pairs(std::move(f), std::move(s), p.size());
-      EXPECT_FALSE(c.candidates_selected); // a new list has no candidates yet
-      ++rebuilds;
-    }
-    if (stale.candidates || !c.candidates_selected) { // as Simulation::step
-      c.select_candidates(p, g.candidate_gap());
-      g.candidates_selected(p);
-      ++selections;
-    }
+    c.refresh(g, p, true); // what a dry step does first
     candidates += c.candidate.size();
     brute_force_pairs(p, 0.0, bf, bs); // pairs touching now
     std::size_t at = 0;
@@ -107,7 +94,19 @@ TEST(NeighbourGrid, CandidatesCoverEveryTouchingPairBetweenSelections) {
     }
     for (auto& x : p.position) x += Vec3(step(rng), step(rng), step(rng));
   }
+  const auto rebuilds = g.builds(), selections = g.candidate_selections();
   EXPECT_GT(selections, rebuilds + 10);  // the finer rule triggered between rebuilds
-  EXPECT_LT(selections, 150);            // and not at every step
+  EXPECT_LT(selections, 150u);           // and not at every step
   EXPECT_LT(candidates, 300 * c.size()); // fewer candidates than list pairs on average
+
+  // Pairs replaced behind the grid's back (as a loaded state does): the grid sees no motion,
+  // yet the store has no candidates, so the next refresh must select them.
+  c.refresh(g, p, true); // current for the last motion
+  std::vector<std::uint32_t> f = c.first, s = c.second;
+  c.replace_pairs(std::move(f), std::move(s), p.size());
+  EXPECT_FALSE(c.candidates_selected);
+  ASSERT_FALSE(g.staleness(p, true).candidates);
+  c.refresh(g, p, true);
+  EXPECT_TRUE(c.candidates_selected);
+  EXPECT_GT(c.candidate.size(), 100u);
 }
