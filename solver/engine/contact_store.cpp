@@ -1,5 +1,7 @@
 #include "engine/contact_store.hpp"
 #include "engine/parallel.hpp"
+#include <stdexcept>
+#include <string>
 
 namespace pendular {
 
@@ -7,6 +9,10 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
                                  std::vector<std::uint32_t>&& new_second,
                                  std::size_t particle_count) {
   const std::size_t m = new_first.size();
+  if (m >= kCrossLine || particle_count >= kCrossLine)
+    throw std::length_error("contact store: " + std::to_string(m) + " pairs of " +
+                            std::to_string(particle_count) +
+                            " particles; both must be below 2^31 (the pair index format)");
   std::vector<physics::FrictionHistory> carried(m);
   std::vector<double> carried_normal(m, 0.0); // "touching at the last evaluation" is state too
   std::vector<std::uint8_t> carried_meniscus(menisci_enabled ? m : 0, 0);
@@ -56,9 +62,8 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
     if (line[p] != ~std::uint32_t(0)) ++cross_offset[second[p] + 1];
   for (std::size_t i = 0; i < particle_count; ++i) cross_offset[i + 1] += cross_offset[i];
   second_sum.assign(second.begin(), second.end());
-  second_is_cross.assign(m, 0);
   for (std::size_t p = 0; p < m; ++p)
-    if (line[p] != ~std::uint32_t(0)) second_sum[p] = line[p], second_is_cross[p] = 1;
+    if (line[p] != ~std::uint32_t(0)) second_sum[p] = kCrossLine | line[p];
   candidate.clear(); // selected by the next dry step
   candidates_selected = false;
   block_candidate_offset.assign(blocks + 1, 0);

@@ -64,9 +64,9 @@ struct ContactStore {
   std::vector<std::uint32_t> cross_owner;
   // Per pair, where its force and torque on the second sphere go: that sphere's own sums
   // (second_sum is the sphere) or, for a cross-block pair, its line of cross_result
-  // (second_sum is the line).
+  // (second_sum is kCrossLine | the line; replace_pairs refuses lists of 2^31 pairs or more).
+  static constexpr std::uint32_t kCrossLine = std::uint32_t(1) << 31;
   std::vector<std::uint32_t> second_sum;
-  std::vector<std::uint8_t> second_is_cross;
 
   // Contact candidates of a dry step, ascending: the pairs whose surfaces are closer than
   // the gap given to select_candidates, and those touching at the last evaluation (they

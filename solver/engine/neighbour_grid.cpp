@@ -2,6 +2,7 @@
 #include "engine/parallel.hpp"
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace pendular {
@@ -16,6 +17,16 @@ NeighbourGrid::Staleness NeighbourGrid::staleness(const Particles& p, bool with_
   // An "or" is order-independent, so the reduction is deterministic.
   int moved = 0, candidate_moved = 0;
   const long long count = static_cast<long long>(n);
+  // While no particle has moved 0.45·gap since the selection, none has moved more than
+  // 0.45·gap + drift_at_selection_ since the build (triangle inequality): if that is below
+  // skin/2 (with a margin far above the round-off of the distances), the list check would
+  // find nothing and only the candidate check is made. Same answer, half the work.
+  if (with_candidates && (0.45 * gap + drift_at_selection_) < 0.999 * (0.5 * skin_)) {
+#pragma omp parallel for schedule(static) reduction(| : candidate_moved)
+    for (long long i = 0; i < count; ++i)
+      candidate_moved |= (p.position[i] - candidate_reference_[i]).squaredNorm() > candidate_limit2;
+    if (!candidate_moved) return {false, false};
+  }
   if (with_candidates) {
 #pragma omp parallel for schedule(static) reduction(| : moved, candidate_moved)
     for (long long i = 0; i < count; ++i) {
@@ -30,12 +41,22 @@ NeighbourGrid::Staleness NeighbourGrid::staleness(const Particles& p, bool with_
   return {moved != 0, !with_candidates || moved != 0 || candidate_moved != 0};
 }
 
+void NeighbourGrid::candidates_selected(const Particles& p) {
+  candidate_reference_ = p.position;
+  ++candidate_selections_;
+  double drift2 = reference_.size() == p.size() ? 0.0 : std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < reference_.size() && i < p.size(); ++i)
+    drift2 = std::max(drift2, (p.position[i] - reference_[i]).squaredNorm());
+  drift_at_selection_ = std::sqrt(drift2);
+}
+
 void NeighbourGrid::build(const Particles& p, std::vector<std::uint32_t>& first,
                           std::vector<std::uint32_t>& second) {
   const std::size_t n = p.size();
   first.clear();
   second.clear();
   reference_ = p.position;
+  drift_at_selection_ = std::numeric_limits<double>::infinity(); // until the next selection
   ++builds_;
   if (n == 0) return;
 

@@ -13,6 +13,7 @@
 // selections, and a selection is one pass over the list.
 #include "engine/particles.hpp"
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace pendular {
@@ -41,15 +42,14 @@ public:
     bool candidates; // ... more than 0.45·candidate_gap() since the last candidate selection
   };
   /// Both checks in one pass over the particles (`candidates` true unless asked for and a
-  /// selection was recorded for as many particles). A new list needs a new selection too:
-  /// ContactStore::refresh sees to that.
+  /// selection was recorded for as many particles); the list check is skipped while the
+  /// candidate check proves it would pass (see staleness()). A new list needs a new
+  /// selection too: ContactStore::refresh sees to that.
   Staleness staleness(const Particles& p, bool with_candidates) const;
   bool needs_rebuild(const Particles& p) const { return staleness(p, false).list; }
-  /// Records the positions at which the candidates were selected.
-  void candidates_selected(const Particles& p) {
-    candidate_reference_ = p.position;
-    ++candidate_selections_;
-  }
+  /// Records the positions at which the candidates were selected, and how far the farthest
+  /// particle then was from its position at the last build.
+  void candidates_selected(const Particles& p);
 
   /// Sorted candidate pairs (first < second) with |xj − xi| < Ri + Rj + reach + skin.
   void build(const Particles& p, std::vector<std::uint32_t>& first,
@@ -61,6 +61,8 @@ public:
 private:
   double skin_, reach_;
   std::vector<Vec3> reference_, candidate_reference_;
+  // max |x − x_build| at the last selection since the last build (infinite if none), m
+  double drift_at_selection_ = std::numeric_limits<double>::infinity();
   std::uint64_t builds_ = 0, candidate_selections_ = 0;
 };
 

@@ -37,9 +37,8 @@ struct PairLanes {
   std::uint32_t pair[kLanes]; // index in the contact store
   // Where the force and torque on the second sphere are added: its own sums (this is the
   // sphere's index), or the pair's line in ContactStore::cross_result (second sphere in a
-  // later block; this is the line).
+  // later block; this is ContactStore::kCrossLine | the line).
   std::uint32_t second_sum[kLanes];
-  std::uint8_t second_is_cross[kLanes]; // 1: second_sum is a cross line
 
   // Results per pair.
   // New shear force on j: zero for pairs that just separated, the history for other

@@ -99,7 +99,6 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     // next selection, ContactStore::select_candidates); a wet one at every pair of the list.
     const std::uint32_t* const candidate = c.candidate.data();
     const std::uint32_t* const second_sum = c.second_sum.data();
-    const std::uint8_t* const second_is_cross = c.second_is_cross.data();
     std::size_t at = Wet ? c.block_pair_offset[b] : c.block_candidate_offset[b];
     const std::size_t end = Wet ? c.block_pair_offset[b + 1] : c.block_candidate_offset[b + 1];
     while (at < end) {
@@ -123,7 +122,6 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         L.dx[q] = d.x(), L.dy[q] = d.y(), L.dz[q] = d.z();
         L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
         L.second_sum[q] = second_sum[k];
-        L.second_is_cross[q] = second_is_cross[k];
       }
       // The kept lanes' motion and history.
       for (std::size_t q = 0; q < count; ++q) {
@@ -175,12 +173,13 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         }
         force[i] -= f;
         torque[i] += torque_i;
-        if (L.second_is_cross[q]) {
-          cross_result[L.second_sum[q]].force_on_second += f;
-          cross_result[L.second_sum[q]].torque_on_second += torque_j;
+        const std::uint32_t sum = L.second_sum[q];
+        if (sum & ContactStore::kCrossLine) {
+          cross_result[sum & ~ContactStore::kCrossLine].force_on_second += f;
+          cross_result[sum & ~ContactStore::kCrossLine].torque_on_second += torque_j;
         } else {
-          force[L.second_sum[q]] += f;
-          torque[L.second_sum[q]] += torque_j;
+          force[sum] += f;
+          torque[sum] += torque_j;
         }
       }
     }
@@ -259,17 +258,24 @@ void Simulation::sum_walls_and_integrate() {
     // their wall forces in sphere order, on plain doubles (a Vec3 indexed by axis lived on the
     // stack, and its stores and loads of different widths stalled).
     std::uint32_t at_wall[parallel::kBlock];
-    std::size_t touching_walls = 0;
-    for (std::size_t p = begin; p < end; ++p) {
-      const double* const xp = position[p].data();
-      const double rp = radius[p];
+    alignas(64) std::uint8_t near_wall[parallel::kBlock];
+    const double* const X0 = position[begin].data();
+    const std::size_t m = end - begin;
+#pragma omp simd
+    for (std::size_t p = 0; p < m; ++p) {
+      const double* const xp = X0 + 3 * p;
+      const double rp = radius[begin + p];
       double closest = std::numeric_limits<double>::infinity(); // the overlaps tested below
       for (int a = 0; a < 3; ++a) {
         closest = std::min(closest, (xp[a] - lower[a]) - rp);
         closest = std::min(closest, (upper[a] - xp[a]) - rp);
       }
-      at_wall[touching_walls] = std::uint32_t(p);
-      touching_walls += closest < 0.0;
+      near_wall[p] = closest < 0.0;
+    }
+    std::size_t touching_walls = 0;
+    for (std::size_t p = 0; p < m; ++p) {
+      at_wall[touching_walls] = std::uint32_t(begin + p);
+      touching_walls += near_wall[p];
     }
     for (std::size_t w_at = 0; w_at < touching_walls; ++w_at) {
       const std::size_t p = at_wall[w_at];
@@ -297,17 +303,14 @@ void Simulation::sum_walls_and_integrate() {
 
     // Integration, on the block's components as flat arrays (x, y, z of every sphere in
     // turn): one jump-free SIMD loop; then the per-sphere tallies in sphere order.
-    const std::size_t m = end - begin, components = 3 * m;
+    const std::size_t components = 3 * m;
     alignas(64) double step_m[3 * parallel::kBlock], step_i[3 * parallel::kBlock];
     alignas(64) double work_f[3 * parallel::kBlock], work_t[3 * parallel::kBlock];
-    alignas(64) double dt_m[parallel::kBlock], dt_i[parallel::kBlock];
 #pragma omp simd
     for (std::size_t p = 0; p < m; ++p) {
-      dt_m[p] = dt / mass[begin + p];
-      dt_i[p] = dt / inertia[begin + p];
+      const double dt_m = dt / mass[begin + p], dt_i = dt / inertia[begin + p];
+      for (int a = 0; a < 3; ++a) step_m[3 * p + a] = dt_m, step_i[3 * p + a] = dt_i;
     }
-    for (std::size_t p = 0; p < m; ++p)
-      for (int a = 0; a < 3; ++a) step_m[3 * p + a] = dt_m[p], step_i[3 * p + a] = dt_i[p];
     double* F = force[begin].data();
     double* T = torque[begin].data();
     double* V = velocity[begin].data();

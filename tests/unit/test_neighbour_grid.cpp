@@ -110,3 +110,50 @@ TEST(NeighbourGrid, CandidatesCoverEveryTouchingPairBetweenSelections) {
   EXPECT_TRUE(c.candidates_selected);
   EXPECT_GT(c.candidate.size(), 100u);
 }
+
+// The staleness checks answer from the displacements since the last build (skin/2) and the
+// last selection (0.45·candidate_gap()); when the second is small enough the grid skips the
+// first by the triangle inequality. Expected here from the positions the test records itself
+// at each build and selection, over dry and wet phases (a wet refresh builds without
+// selecting, which must not let the shortcut use the drift of an older list).
+TEST(NeighbourGrid, StalenessEqualsBothDisplacementChecks) {
+  Particles p = random_cloud(800, 1.0, 0.02, 0.04, 9);
+  std::mt19937_64 rng(31);
+  std::normal_distribution<double> step(0.0, 0.0001);
+  NeighbourGrid g(0.01, 0.0);
+  ContactStore c;
+  std::vector<Vec3> at_build, at_selection;
+  auto moved_beyond = [&](const std::vector<Vec3>& ref, double limit) {
+    if (ref.size() != p.size()) return true;
+    for (std::size_t i = 0; i < ref.size(); ++i)
+      if ((p.position[i] - ref[i]).norm() > limit) return true;
+    return false;
+  };
+  int list_answers = 0, candidate_answers = 0;
+  for (int it = 0; it < 900; ++it) {
+    const bool dry = (it / 150) % 2 == 0; // 150 dry steps, 150 wet, ...
+    const bool list = moved_beyond(at_build, 0.5 * g.skin());
+    const bool selection = moved_beyond(at_selection, 0.45 * g.candidate_gap());
+    const NeighbourGrid::Staleness s = g.staleness(p, dry);
+    ASSERT_EQ(s.list, list) << "iteration " << it;
+    ASSERT_EQ(s.candidates, !dry || list || selection) << "iteration " << it;
+    list_answers += list;
+    candidate_answers += dry && selection && !list;
+    const auto builds = g.builds(), selections = g.candidate_selections();
+    c.refresh(g, p, dry);
+    if (g.builds() != builds) at_build = p.position;
+    if (g.candidate_selections() != selections) at_selection = p.position;
+    for (auto& x : p.position) x += Vec3(step(rng), step(rng), step(rng));
+  }
+  EXPECT_GT(list_answers, 5);       // rebuilds in dry and wet phases
+  EXPECT_GT(candidate_answers, 50); // selections between rebuilds
+
+  // A wet rebuild after the particles moved away, then a return to the last selection's
+  // positions: nothing moved since that selection, yet the list (built in between) is stale.
+  c.refresh(g, p, true);
+  const std::vector<Vec3> selected = p.position;
+  for (auto& x : p.position) x += Vec3(0.6 * g.skin(), 0.0, 0.0);
+  c.refresh(g, p, false); // rebuilds, selects nothing
+  p.position = selected;
+  EXPECT_TRUE(g.staleness(p, true).list);
+}
