@@ -114,7 +114,8 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         const std::uint32_t i = first[k], j = second[k];
         const Vec3 d = x[j] - x[i];
         const double reach = rad[i] + rad[j];
-        bool keep = !(d.squaredNorm() > reach * reach) | (normal_force[k] != 0.0);
+        // normal_force is 0 or positive (a NaN position stops the run in this step).
+        bool keep = !(d.squaredNorm() > reach * reach) | (normal_force[k] > 0.0);
         if constexpr (Wet) keep = keep | (meniscus[k] != 0) | stretched;
         const std::size_t q = count;
         count += keep;
