@@ -26,7 +26,8 @@
 #
 # Order: for each round, for threads in 1 2: pendular, then YADE (2 x 2 x 2 = 8 runs),
 # so that drifts in machine load hit both codes alike. Each (code, threads) keeps the best
-# of its rounds (highest particle-steps/s); all runs are printed.
+# of its rounds (highest particle-steps/s); all runs are printed, and the ratios are also
+# given within each round (median and range over the rounds).
 # Particle-steps/s = N * steps / wall_seconds, N from STATE.h5 (walls not counted).
 # Exit status: 0 all runs done; 2 usage/input error; 3 pendular not built (YADE still run,
 # no ratios); 4 a run failed.
@@ -230,8 +231,10 @@ print()
 print("%-9s %7s %5s %7s %7s %10s %14s %12s %12s %8s" % ("code", "threads", "round", "N", "steps",
       "wall_s", "psteps/s", "sigma_ax_Pa", "sigma_lat_Pa", "others%"))
 best = {}
+by_round = {}  # (code, threads, round) -> particle-steps/s
 busy = False
 for code, t, r, n, s, w, ps, sa, sl, other in rows:
+    by_round[(code, int(t), int(r))] = float(ps)
     print("%-9s %7s %5s %7s %7s %10.3f %14.4g %12s %12s %8s" % (code, t, r, n, s, float(w), float(ps), sa, sl, other))
     try:
         busy = busy or float(other) > 5.0
@@ -257,6 +260,28 @@ if ("baseline", 1) in best:
     print("  baseline/YADE, 1 thread     : %s" % ratio(("baseline", 1), ("yade", 1)))
 if not have_pendular:
     print("  (pendular not built: ratios unavailable)")
+# The same ratios within each round (runs minutes apart): the host's speed drifts between
+# rounds by up to 2x, and a ratio of bests can pair a fast minute with a slow one.
+def paired(a, ta, b, tb):
+    rs = sorted(by_round[(a, ta, r)] / by_round[(b, tb, r)]
+                for (c, t, r) in by_round if (c, t) == (a, ta) and (b, tb, r) in by_round)
+    if not rs:
+        return None
+    m = len(rs)
+    median = rs[m // 2] if m % 2 else 0.5 * (rs[m // 2 - 1] + rs[m // 2])
+    return "median %.2f, range %.2f-%.2f over %d rounds" % (median, rs[0], rs[-1], m)
+lines = [("pendular/YADE, 1 thread ", ("pendular", 1, "yade", 1)),
+         ("pendular/YADE, 2 threads", ("pendular", 2, "yade", 2)),
+         ("pendular 2 threads/1    ", ("pendular", 2, "pendular", 1)),
+         ("pendular/baseline, 1 thread ", ("pendular", 1, "baseline", 1)),
+         ("baseline/YADE, 1 thread     ", ("baseline", 1, "yade", 1))]
+out = [(label, paired(*args)) for label, args in lines]
+if any(v for _, v in out):
+    print()
+    print("ratios within each round:")
+    for label, v in out:
+        if v:
+            print("  %s: %s" % (label, v))
 print()
 print("others% = CPU used by other processes during a run, in % of one core (should be ~0)")
 if busy:
