@@ -7,38 +7,33 @@
 
 namespace pendular {
 
+namespace {
+/// Whether some particle lies farther than √limit2 from its reference position.
+bool moved_beyond(const Particles& p, const std::vector<Vec3>& reference, double limit2) {
+  const std::size_t moved = parallel::sum(p.size(), std::size_t(0), [&](std::size_t i) {
+    return std::size_t((p.position[i] - reference[i]).squaredNorm() > limit2);
+  });
+  return moved != 0;
+}
+} // namespace
+
 NeighbourGrid::Staleness NeighbourGrid::staleness(const Particles& p, bool with_candidates) const {
   const std::size_t n = p.size();
   if (reference_.size() != n) return {true, true};
-  with_candidates = with_candidates && candidate_reference_.size() == n;
   const double limit2 = 0.25 * skin_ * skin_;
+  if (!(with_candidates && candidate_reference_.size() == n))
+    return {moved_beyond(p, reference_, limit2), true};
   // 0.45 rather than 0.5 of the gap: a margin for the round-off of the distances compared.
-  const double gap = candidate_gap(), candidate_limit2 = (0.45 * gap) * (0.45 * gap);
-  // An "or" is order-independent, so the reduction is deterministic.
-  int moved = 0, candidate_moved = 0;
-  const long long count = static_cast<long long>(n);
+  const double gap = candidate_gap();
+  const bool candidates = moved_beyond(p, candidate_reference_, (0.45 * gap) * (0.45 * gap));
   // While no particle has moved 0.45·gap since the selection, none has moved more than
   // 0.45·gap + drift_at_selection_ since the build (triangle inequality): if that is below
   // skin/2 (with a margin far above the round-off of the distances), the list check would
-  // find nothing and only the candidate check is made. Same answer, half the work.
-  if (with_candidates && (0.45 * gap + drift_at_selection_) < 0.999 * (0.5 * skin_)) {
-#pragma omp parallel for schedule(static) reduction(| : candidate_moved)
-    for (long long i = 0; i < count; ++i)
-      candidate_moved |= (p.position[i] - candidate_reference_[i]).squaredNorm() > candidate_limit2;
-    if (!candidate_moved) return {false, false};
-  }
-  if (with_candidates) {
-#pragma omp parallel for schedule(static) reduction(| : moved, candidate_moved)
-    for (long long i = 0; i < count; ++i) {
-      moved |= (p.position[i] - reference_[i]).squaredNorm() > limit2;
-      candidate_moved |= (p.position[i] - candidate_reference_[i]).squaredNorm() > candidate_limit2;
-    }
-  } else {
-#pragma omp parallel for schedule(static) reduction(| : moved)
-    for (long long i = 0; i < count; ++i)
-      moved |= (p.position[i] - reference_[i]).squaredNorm() > limit2;
-  }
-  return {moved != 0, !with_candidates || moved != 0 || candidate_moved != 0};
+  // find nothing, and is not made.
+  if (!candidates && (0.45 * gap + drift_at_selection_) < 0.999 * (0.5 * skin_))
+    return {false, false};
+  const bool list = moved_beyond(p, reference_, limit2);
+  return {list, list || candidates};
 }
 
 void NeighbourGrid::candidates_selected(const Particles& p) {
