@@ -223,7 +223,7 @@ for r in $(seq 1 "$REPEATS"); do
     done
 done
 
-"$PY" - "$results" "$have_pendular" <<'EOF'
+"$PY" - "$results" "$have_pendular" "$here" <<'EOF'
 import sys
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if l.strip()]
 have_pendular = sys.argv[2] == "1"
@@ -260,28 +260,14 @@ if ("baseline", 1) in best:
     print("  baseline/YADE, 1 thread     : %s" % ratio(("baseline", 1), ("yade", 1)))
 if not have_pendular:
     print("  (pendular not built: ratios unavailable)")
-# The same ratios within each round (runs minutes apart): the host's speed drifts between
-# rounds by up to 2x, and a ratio of bests can pair a fast minute with a slow one.
-def paired(a, ta, b, tb):
-    rs = sorted(by_round[(a, ta, r)] / by_round[(b, tb, r)]
-                for (c, t, r) in by_round if (c, t) == (a, ta) and (b, tb, r) in by_round)
-    if not rs:
-        return None
-    m = len(rs)
-    median = rs[m // 2] if m % 2 else 0.5 * (rs[m // 2 - 1] + rs[m // 2])
-    return "median %.2f, range %.2f-%.2f over %d rounds" % (median, rs[0], rs[-1], m)
-lines = [("pendular/YADE, 1 thread ", ("pendular", 1, "yade", 1)),
-         ("pendular/YADE, 2 threads", ("pendular", 2, "yade", 2)),
-         ("pendular 2 threads/1    ", ("pendular", 2, "pendular", 1)),
-         ("pendular/baseline, 1 thread ", ("pendular", 1, "baseline", 1)),
-         ("baseline/YADE, 1 thread     ", ("baseline", 1, "yade", 1))]
-out = [(label, paired(*args)) for label, args in lines]
-if any(v for _, v in out):
-    print()
-    print("ratios within each round:")
-    for label, v in out:
-        if v:
-            print("  %s: %s" % (label, v))
+sys.path.insert(0, sys.argv[3])
+from round_ratios import print_within_rounds
+print_within_rounds(by_round, [
+    ("pendular/YADE, 1 thread ", ("pendular", 1, "yade", 1)),
+    ("pendular/YADE, 2 threads", ("pendular", 2, "yade", 2)),
+    ("pendular 2 threads/1    ", ("pendular", 2, "pendular", 1)),
+    ("pendular/baseline, 1 thread ", ("pendular", 1, "baseline", 1)),
+    ("baseline/YADE, 1 thread     ", ("baseline", 1, "yade", 1))])
 print()
 print("others% = CPU used by other processes during a run, in % of one core (should be ~0)")
 if busy:

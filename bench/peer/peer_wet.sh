@@ -23,6 +23,9 @@
 #   YADE         yade executable (default: yade)
 #   PEER_WARMUP  untimed YADE warm-up steps (default 100)
 #   CONFINEMENT, STRAIN_RATE, SKIN: as peer_triaxial.sh (default: the scene's)
+#   BASELINE     another pendular build directory, run in each round just before pendular
+#                (as peer_triaxial.sh: pendular/baseline and baseline/YADE are added, so that
+#                a baseline of known quiet-host ratio carries it over to a busy host)
 #
 # Suction: the state's `suction` attribute (both codes); surface tension: the scene's
 # capillary.surface_tension (default 0.073 N/m). Particle-steps/s = N * steps / wall seconds
@@ -51,6 +54,11 @@ THREADS=${THREADS:-1}
 NICE=${NICE:-10}
 solver=$BUILD/solver/pendular-solve
 [ -x "$solver" ] || { echo "peer_wet: pendular is not built: no executable $solver (set BUILD=<dir>)" >&2; exit 3; }
+baseline=
+if [ -n "${BASELINE:-}" ]; then
+    baseline=$BASELINE/solver/pendular-solve
+    [ -x "$baseline" ] || die "BASELINE=$BASELINE has no executable solver/pendular-solve"
+fi
 command -v "$YADE" >/dev/null 2>&1 || die "YADE not found ('$YADE'); apt-get install -y yade"
 
 PY=
@@ -139,19 +147,21 @@ PYEOF
 }
 other_pct() { awk '{ if ($2 > 0) printf "%.1f", 100 * $1 / $2; else print "nan" }' "$1.other" 2>/dev/null || echo nan; }
 
-run_pendular() { # threads round
-    local t=$1 r=$2 out=$work/pendular_t$1_r$2
+run_pendular() { # threads round [executable label]
+    local t=$1 r=$2 bin=${3:-$solver} label=${4:-pendular}
+    local out=$work/${label}_t$1_r$2
     mkdir -p "$out"
-    if ! measured "$out.log" nice -n "$NICE" "$solver" run "$SCENE" --from "$state" --out "$out" --threads "$t" --quiet \
+    if ! measured "$out.log" nice -n "$NICE" "$bin" run "$SCENE" --from "$state" --out "$out" --threads "$t" --quiet \
             --set engine.max_steps="$max_steps" --set capillary.suction="$suction" \
             --set capillary.surface_tension="$scene_gamma"; then
-        echo "peer_wet: pendular failed (threads=$t round=$r); log:" >&2
+        echo "peer_wet: $label failed (threads=$t round=$r); log:" >&2
         tail -n 20 "$out.log" >&2
         failed=1; return
     fi
-    "$PY" - "$out/run.h5" "$N" "$t" "$r" "$(other_pct "$out.log")" "$out.log.other" >>"$results" <<'PYEOF' || { echo "peer_wet: cannot read $out/run.h5" >&2; failed=1; }
+    "$PY" - "$out/run.h5" "$N" "$t" "$r" "$(other_pct "$out.log")" "$out.log.other" "$label" >>"$results" <<'PYEOF' || { echo "peer_wet: cannot read $out/run.h5" >&2; failed=1; }
 import sys, h5py
 path, n, t, r, other, oth = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5], sys.argv[6]
+label = sys.argv[7]
 with h5py.File(path, "r") as f:
     names = [k for k in f["stages"].keys() if k.endswith("_triaxial")]
     if not names:
@@ -167,8 +177,8 @@ with h5py.File(path, "r") as f:
 with open(path + ".dt", "w") as fdt:
     fdt.write(repr(dt) + "\n")
 cpu = float(open(oth).read().split()[2])   # whole process (start-up, table build, output included)
-print("pendular\t%d\t%d\t%d\t%d\t%.6f\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s"
-      % (thr, r, n, steps, wall, n * steps / wall, n * steps / cpu, sr[i0], km[i0], sr[-1], km[-1], fm[-1], other))
+print("%s\t%d\t%d\t%d\t%d\t%.6f\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s"
+      % (label, thr, r, n, steps, wall, n * steps / wall, n * steps / cpu, sr[i0], km[i0], sr[-1], km[-1], fm[-1], other))
 PYEOF
     local dt
     dt=$(cat "$out/run.h5.dt" 2>/dev/null || echo nan)
@@ -200,6 +210,10 @@ PYEOF
 
 for r in $(seq 1 "$REPEATS"); do
     for t in $THREADS; do
+        if [ -n "$baseline" ]; then
+            echo "peer_wet: round $r/$REPEATS threads=$t: baseline ..." >&2
+            run_pendular "$t" "$r" "$baseline" baseline
+        fi
         echo "peer_wet: round $r/$REPEATS threads=$t: pendular ..." >&2
         run_pendular "$t" "$r"
         echo "peer_wet: round $r/$REPEATS threads=$t: yade ..." >&2
@@ -207,15 +221,18 @@ for r in $(seq 1 "$REPEATS"); do
     done
 done
 
-"$PY" - "$results" <<'PYEOF'
+"$PY" - "$results" "$here" <<'PYEOF'
 import sys
+sys.path.insert(0, sys.argv[2])
+from round_ratios import print_within_rounds
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if l.strip()]
 print()
 print("%-9s %3s %3s %6s %6s %8s %11s %11s %8s %6s %8s %6s %10s %7s" % ("code", "thr", "rnd", "N", "steps", "wall_s",
       "psteps/s", "psteps/cpu-s", "Sr0_%", "Km0", "Sr_end_%", "Km_end", "<Fcap>_N", "others%"))
-best, wet = {}, {}
+best, wet, by_round = {}, {}, {}
 busy = False
 for code, t, r, n, s, w, ps, pc, sr0, km0, sr1, km1, fm, other in rows:
+    by_round[(code, int(t), int(r))] = float(ps)
     print("%-9s %3s %3s %6s %6s %8.2f %11.4g %11.4g %8.5g %6.4g %8.5g %6.4g %10.5g %7s"
           % (code, t, r, n, s, float(w), float(ps), float(pc), float(sr0), float(km0), float(sr1), float(km1), float(fm), other))
     try:
@@ -233,6 +250,14 @@ print("ratios pendular/YADE (wall):")
 for t in sorted({k[1] for k in best}):
     a, b = best.get(("pendular", t)), best.get(("yade", t))
     print("  threads=%d: %s" % (t, "%.2f" % (a / b) if a and b else "n/a"))
+    c = best.get(("baseline", t))
+    if c:
+        print("  threads=%d: pendular/baseline %.2f, baseline/YADE %s" % (t, a / c if a else float("nan"),
+              "%.2f" % (c / b) if b else "n/a"))
+threads = sorted({k[1] for k in best})
+print_within_rounds(by_round, [("pendular/YADE, %d thread%s" % (t, "s" if t > 1 else ""), ("pendular", t, "yade", t)) for t in threads]
+                    + [("pendular/baseline, %d thread%s" % (t, "s" if t > 1 else ""), ("pendular", t, "baseline", t)) for t in threads]
+                    + [("baseline/YADE, %d thread%s" % (t, "s" if t > 1 else ""), ("baseline", t, "yade", t)) for t in threads])
 if "pendular" in wet and "yade" in wet:
     p, y = wet["pendular"], wet["yade"]
     print("same packing and suction (first evaluated step / end of the run):")

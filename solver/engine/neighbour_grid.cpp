@@ -39,8 +39,10 @@ NeighbourGrid::Staleness NeighbourGrid::staleness(const Particles& p, bool with_
 void NeighbourGrid::candidates_selected(const Particles& p) {
   candidate_reference_ = p.position;
   ++candidate_selections_;
-  double drift2 = reference_.size() == p.size() ? 0.0 : std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < reference_.size() && i < p.size(); ++i)
+  drift_at_selection_ = std::numeric_limits<double>::infinity();
+  if (reference_.size() != p.size()) return; // no list for these particles
+  double drift2 = 0.0;                       // once per selection: serial
+  for (std::size_t i = 0; i < p.size(); ++i)
     drift2 = std::max(drift2, (p.position[i] - reference_[i]).squaredNorm());
   drift_at_selection_ = std::sqrt(drift2);
 }

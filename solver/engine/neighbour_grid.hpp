@@ -41,10 +41,10 @@ public:
     bool list;       // some particle moved more than skin/2 since the last build
     bool candidates; // ... more than 0.45·candidate_gap() since the last candidate selection
   };
-  /// Both checks in one pass over the particles (`candidates` true unless asked for and a
-  /// selection was recorded for as many particles); the list check is skipped while the
-  /// candidate check proves it would pass (see staleness()). A new list needs a new
-  /// selection too: ContactStore::refresh sees to that.
+  /// Both checks (`candidates` true unless asked for and a selection was recorded for as
+  /// many particles): the candidate check first, then the list check unless the candidate
+  /// check proves it would pass (see staleness()). A new list needs a new selection too:
+  /// ContactStore::refresh sees to that.
   Staleness staleness(const Particles& p, bool with_candidates) const;
   bool needs_rebuild(const Particles& p) const { return staleness(p, false).list; }
   /// Records the positions at which the candidates were selected, and how far the farthest
