@@ -160,7 +160,15 @@ bool BridgeTable::covers(double r, double u) const noexcept {
 }
 
 double BridgeTable::rupture_separation(double r, double u) const noexcept {
-  const Stencil sr = r_stencil(r), su = u_stencil(u);
+  return rupture_at(r_stencil(r), u_stencil(u));
+}
+
+BridgeTable::Stencil BridgeTable::xi_stencil(double S, double s_rup) const noexcept {
+  const double xi = std::sqrt(1.0 - std::max(S, 0.0) / s_rup); // Un <= 0 uses the contact value
+  return stencil(xi, 0.0, 1.0 / (spec_.n_xi - 1), spec_.n_xi);
+}
+
+double BridgeTable::rupture_at(const Stencil& sr, const Stencil& su) const noexcept {
   double s = 0.0; // ln S*_rup
   for (int a = 0; a < sr.count; ++a)
     for (int b = 0; b < su.count; ++b)
@@ -173,15 +181,9 @@ bool BridgeTable::locate(double r, double u, double S, Stencil& sr, Stencil& su,
                          Stencil& sx) const noexcept {
   sr = r_stencil(r);
   su = u_stencil(u);
-  double ln_rup = 0.0;
-  for (int a = 0; a < sr.count; ++a)
-    for (int b = 0; b < su.count; ++b)
-      ln_rup += sr.w[a] * su.w[b] *
-                rupture_[static_cast<std::size_t>(sr.first + a) * spec_.n_u + su.first + b];
-  const double s_rup = std::exp(ln_rup);
+  const double s_rup = rupture_at(sr, su);
   if (!(S <= s_rup)) return false; // beyond the (interpolated) rupture edge
-  const double xi = std::sqrt(1.0 - std::max(S, 0.0) / s_rup); // Un <= 0 uses the contact value
-  sx = stencil(xi, 0.0, 1.0 / (spec_.n_xi - 1), spec_.n_xi);
+  sx = xi_stencil(S, s_rup);
   return true;
 }
 
@@ -193,11 +195,7 @@ TableBridge BridgeTable::at(double r, double u, double S) const noexcept {
   for (int a = 0; a < sr.count; ++a)
     for (int b = 0; b < su.count; ++b) {
       const double wab = sr.w[a] * su.w[b];
-      const double* base =
-          &nodes_[((static_cast<std::size_t>(sr.first + a) * spec_.n_u + su.first + b) *
-                       spec_.n_xi +
-                   sx.first) *
-                  n_fields];
+      const double* base = node_fields(sr.first + a, su.first + b, sx.first);
       for (int c = 0; c < sx.count; ++c) {
         const double w = wab * sx.w[c];
         for (int f = 0; f < n_fields; ++f) acc[f] += w * base[c * n_fields + f];
@@ -218,11 +216,7 @@ double BridgeTable::force_at(double r, double u, double S) const noexcept {
   for (int a = 0; a < sr.count; ++a)
     for (int b = 0; b < su.count; ++b) {
       const double wab = sr.w[a] * su.w[b];
-      const double* base =
-          &nodes_[((static_cast<std::size_t>(sr.first + a) * spec_.n_u + su.first + b) *
-                       spec_.n_xi +
-                   sx.first) *
-                  n_fields];
+      const double* base = node_fields(sr.first + a, su.first + b, sx.first);
       for (int c = 0; c < sx.count; ++c) acc += wab * sx.w[c] * base[c * n_fields + force_f];
     }
   return std::exp(acc);
@@ -231,19 +225,14 @@ double BridgeTable::force_at(double r, double u, double S) const noexcept {
 double BridgeTable::force_at(double r, double u, double s_rup, double S,
                              ForceWindow& w) const noexcept {
   if (!(S <= s_rup)) return -1.0; // beyond the (interpolated) rupture edge, as in locate()
-  const double xi = std::sqrt(1.0 - std::max(S, 0.0) / s_rup);
-  const Stencil sx = stencil(xi, 0.0, 1.0 / (spec_.n_xi - 1), spec_.n_xi);
+  const Stencil sx = xi_stencil(S, s_rup);
   if (sx.first != w.first) { // ξ left the window's cell: contract the (r, u*) stencils again
     const Stencil sr = r_stencil(r), su = u_stencil(u);
     for (double& g : w.ln_force) g = 0.0;
     for (int a = 0; a < sr.count; ++a)
       for (int b = 0; b < su.count; ++b) {
         const double wab = sr.w[a] * su.w[b];
-        const double* base =
-            &nodes_[((static_cast<std::size_t>(sr.first + a) * spec_.n_u + su.first + b) *
-                         spec_.n_xi +
-                     sx.first) *
-                    n_fields];
+        const double* base = node_fields(sr.first + a, su.first + b, sx.first);
         for (int c = 0; c < sx.count; ++c) w.ln_force[c] += wab * base[c * n_fields + force_f];
       }
     w.first = sx.first;

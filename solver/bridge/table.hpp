@@ -108,8 +108,16 @@ private:
   static Stencil stencil(double x, double x0, double dx, int n) noexcept;
   Stencil r_stencil(double r) const noexcept;
   Stencil u_stencil(double u) const noexcept;
+  /// Stencil in ξ = √(1 − S*/S*_rup) for S* ≤ S*_rup (S* ≤ 0, in contact, is taken as ξ = 1).
+  Stencil xi_stencil(double S, double s_rup) const noexcept;
+  /// S*_rup interpolated (in ln S*_rup) with the (r, u*) stencils.
+  double rupture_at(const Stencil& sr, const Stencil& su) const noexcept;
   /// Stencils of a lookup at (r, u*, S*); false beyond the interpolated rupture edge.
   bool locate(double r, double u, double S, Stencil& sr, Stencil& su, Stencil& sx) const noexcept;
+  /// The n_fields values of node (ir, iu, ixi); the nodes of one (ir, iu) are contiguous in ξ.
+  const double* node_fields(int ir, int iu, int ixi) const noexcept {
+    return &nodes_[((static_cast<std::size_t>(ir) * spec_.n_u + iu) * spec_.n_xi + ixi) * n_fields];
+  }
   double node_r(int i) const;
   double node_u(int j) const;
   double node_xi(int k) const { return static_cast<double>(k) / (spec_.n_xi - 1); }
