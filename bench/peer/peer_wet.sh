@@ -254,10 +254,10 @@ for t in sorted({k[1] for k in best}):
     if c:
         print("  threads=%d: pendular/baseline %.2f, baseline/YADE %s" % (t, a / c if a else float("nan"),
               "%.2f" % (c / b) if b else "n/a"))
-threads = sorted({k[1] for k in best})
-print_within_rounds(by_round, [("pendular/YADE, %d thread%s" % (t, "s" if t > 1 else ""), ("pendular", t, "yade", t)) for t in threads]
-                    + [("pendular/baseline, %d thread%s" % (t, "s" if t > 1 else ""), ("pendular", t, "baseline", t)) for t in threads]
-                    + [("baseline/YADE, %d thread%s" % (t, "s" if t > 1 else ""), ("baseline", t, "yade", t)) for t in threads])
+names = {"pendular": "pendular", "baseline": "baseline", "yade": "YADE"}
+print_within_rounds(by_round, [("%s/%s, %d thread%s" % (names[a], names[b], t, "s" if t > 1 else ""), (a, t, b, t))
+                               for a, b in (("pendular", "yade"), ("pendular", "baseline"), ("baseline", "yade"))
+                               for t in sorted({k[1] for k in best})])
 if "pendular" in wet and "yade" in wet:
     p, y = wet["pendular"], wet["yade"]
     print("same packing and suction (first evaluated step / end of the run):")

@@ -86,7 +86,7 @@ void ContactStore::select_candidates(const Particles& p, double gap) {
     for (std::size_t k = block_pair_offset[b]; k < block_pair_offset[b + 1]; ++k) {
       const std::uint32_t i = first[k], j = second[k];
       const double reach = p.radius[i] + p.radius[j] + gap;
-      if ((p.position[j] - p.position[i]).squaredNorm() < reach * reach || normal_force[k] != 0.0)
+      if ((p.position[j] - p.position[i]).squaredNorm() < reach * reach || normal_force[k] > 0.0)
         candidate.push_back(std::uint32_t(k));
     }
   }
