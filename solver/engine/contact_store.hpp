@@ -34,8 +34,8 @@ struct ContactStore {
 
   /// What a cross-block pair adds to its second sphere, in one 64-byte cache line.
   struct alignas(64) CrossResult {
-    Vec3 force_on_second;  // N (on the first sphere: the opposite)
-    Vec3 torque_on_second; // N·m
+    PaddedVec3 force_on_second;  // N (on the first sphere: the opposite)
+    PaddedVec3 torque_on_second; // N·m
   };
   /// A pair without force: −0.0 is the identity of addition (−0 + x = x for every x, +0.0
   /// included), so adding it to a sum changes no bit of it.

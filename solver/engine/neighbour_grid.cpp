@@ -9,7 +9,7 @@ namespace pendular {
 
 namespace {
 /// Whether some particle lies farther than √limit2 from its reference position.
-bool moved_beyond(const Particles& p, const std::vector<Vec3>& reference, double limit2) {
+bool moved_beyond(const Particles& p, const SphereVectors& reference, double limit2) {
   const std::size_t moved = parallel::sum(p.size(), std::size_t(0), [&](std::size_t i) {
     return std::size_t((p.position[i] - reference[i]).squaredNorm() > limit2);
   });

@@ -60,7 +60,7 @@ public:
 
 private:
   double skin_, reach_;
-  std::vector<Vec3> reference_, candidate_reference_;
+  SphereVectors reference_, candidate_reference_;
   // max |x − x_build| at the last selection since the last build (infinite if none), m
   double drift_at_selection_ = std::numeric_limits<double>::infinity();
   std::uint64_t builds_ = 0, candidate_selections_ = 0;

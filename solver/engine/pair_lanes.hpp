@@ -9,6 +9,7 @@
 //
 // Every lane does the operations of the scalar law (physics/elastic_coulomb.hpp) in the
 // same order, so the chunked step gives the same bits as a pair-by-pair one.
+#include "engine/lane_transpose.hpp"
 #include "physics/elastic_coulomb.hpp"
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,8 @@ struct PairLanes {
   static constexpr std::size_t kLanes = 64;
 
   // Gathered per pair (i = first, j = second).
-  alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes]; // x_j − x_i, m
+  alignas(64) double centre_line[kLanes][4];             // x_j − x_i as padded rows, m
+  alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes]; // its columns
   alignas(64) double radius_i[kLanes], radius_j[kLanes];
   alignas(64) double vix[kLanes], viy[kLanes], viz[kLanes]; // m/s
   alignas(64) double vjx[kLanes], vjy[kLanes], vjz[kLanes];
@@ -34,7 +36,9 @@ struct PairLanes {
   // new one, 0 when not touching, else at least the smallest positive double (a touching
   // pair reports a positive normal force even at zero overlap).
   alignas(64) double normal_force[kLanes];
-  std::uint32_t pair[kLanes]; // index in the contact store
+  // Index in the contact store. Zeroed at construction, so that lanes past the chunk's count
+  // always name a pair of the store (moves of four lanes at a time read them).
+  std::uint32_t pair[kLanes] = {};
   // Where the force and torque on the second sphere are added: its own sums (this is the
   // sphere's index), or the pair's line in ContactStore::cross_result (second sphere in a
   // later block; this is ContactStore::kCrossLine | the line).
@@ -56,7 +60,11 @@ struct PairLanes {
   alignas(64) double torque_ix[kLanes], torque_iy[kLanes], torque_iz[kLanes];
   alignas(64) double torque_jx[kLanes], torque_jy[kLanes], torque_jz[kLanes];
   alignas(64) double slip[kLanes];       // J, this step
-  alignas(64) double force_norm[kLanes]; // |contact force|, N
+  alignas(64) double force_norm[kLanes]; // |contact force| of a touching lane, N
+  alignas(64) double capillary[kLanes];  // wet: attractive meniscus force magnitude, N
+  // The force on j and the two torques as padded rows (x y z 0), for the sums.
+  alignas(64) double force_row[kLanes][4];
+  alignas(64) double torque_i_row[kLanes][4], torque_j_row[kLanes][4];
 
   /// Contact kinematics and the elastic-Coulomb law (eqs. Kn, Kt, E) on lanes [0, count).
   /// Reads the gathered columns; writes the results and normal_force.
@@ -151,6 +159,40 @@ struct PairLanes {
       torque_jy[q] = aj * cy;
       torque_jz[q] = aj * cz;
       force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
+    }
+  }
+
+  /// Wet lanes: the meniscus force (capillary, set by the caller) added to the contact force
+  /// of a touching lane along the normal (eq. CapillaryForce: the bridge at Un = 0 while in
+  /// contact); on a lane that does not touch, the whole force: attractive, along the centre
+  /// line (j pulled towards i), no torque. |F| of a touching lane includes it.
+  void add_capillary(std::size_t count) {
+#pragma omp simd
+    for (std::size_t q = 0; q < count; ++q) {
+      const double f = capillary[q];
+      const bool touch = normal_force[q] > 0.0;
+      const double pull = -(f / distance[q]);
+      const double gx = touch ? fx[q] - f * nx[q] : pull * dx[q];
+      const double gy = touch ? fy[q] - f * ny[q] : pull * dy[q];
+      const double gz = touch ? fz[q] - f * nz[q] : pull * dz[q];
+      fx[q] = gx, fy[q] = gy, fz[q] = gz;
+      force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
+      torque_ix[q] = touch ? torque_ix[q] : 0.0;
+      torque_iy[q] = touch ? torque_iy[q] : 0.0;
+      torque_iz[q] = touch ? torque_iz[q] : 0.0;
+      torque_jx[q] = touch ? torque_jx[q] : 0.0;
+      torque_jy[q] = touch ? torque_jy[q] : 0.0;
+      torque_jz[q] = touch ? torque_jz[q] : 0.0;
+    }
+  }
+
+  /// force_row, torque_i_row, torque_j_row of lanes [0, count) (and up to the next multiple of
+  /// four, from whatever those columns hold).
+  void form_rows(std::size_t count) {
+    for (std::size_t q = 0; q < count; q += 4) {
+      lanes::columns_to_rows(fx + q, fy + q, fz + q, force_row + q);
+      lanes::columns_to_rows(torque_ix + q, torque_iy + q, torque_iz + q, torque_i_row + q);
+      lanes::columns_to_rows(torque_jx + q, torque_jy + q, torque_jz + q, torque_j_row + q);
     }
   }
 };

@@ -8,14 +8,14 @@
 namespace pendular {
 
 struct Particles {
-  std::vector<Vec3> position;         // m
-  std::vector<Vec3> velocity;         // m/s, at t - dt/2 between steps (leapfrog)
-  std::vector<Vec3> angular_velocity; // rad/s, at t - dt/2
-  std::vector<Vec3> force;            // N, resultant of the current step
-  std::vector<Vec3> torque;           // N·m
-  std::vector<double> radius;         // m
-  std::vector<double> mass;           // kg
-  std::vector<double> inertia;        // kg·m², I = 2/5 m R² (solid sphere)
+  SphereVectors position;         // m
+  SphereVectors velocity;         // m/s, at t - dt/2 between steps (leapfrog)
+  SphereVectors angular_velocity; // rad/s, at t - dt/2
+  SphereVectors force;            // N, resultant of the current step
+  SphereVectors torque;           // N·m
+  std::vector<double> radius;     // m
+  std::vector<double> mass;       // kg
+  std::vector<double> inertia;    // kg·m², I = 2/5 m R² (solid sphere)
 
   std::size_t size() const { return radius.size(); }
 

@@ -1,4 +1,5 @@
 #include "engine/simulation.hpp"
+#include "engine/lane_transpose.hpp"
 #include "engine/pair_lanes.hpp"
 #include "engine/parallel.hpp"
 #include "engine/timestep.hpp"
@@ -56,6 +57,8 @@ void Simulation::step() {
 // pair's cross line (added in sum_walls_and_integrate); per-block slip dissipation and Σ|F|
 // over touching pairs, combined in block order.
 template <bool Wet> void Simulation::compute_pair_forces() {
+  // The shear histories are moved as rows of the friction array (4 doubles per pair).
+  static_assert(sizeof(physics::FrictionHistory) == sizeof(PaddedVec3));
   const double alpha = contact_law.stiffness_ratio;
   const double mu = contact_law.friction_coefficient();
   const double dt = timestep;
@@ -70,13 +73,13 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     // Every array through a pointer local to the thread: Eigen's vector stores may alias
     // anything, so a pointer read through the closure or a std::vector would be reloaded
     // after each of them.
-    const Vec3* const x = particles.position.data();
-    const Vec3* const v = particles.velocity.data();
-    const Vec3* const w = particles.angular_velocity.data();
+    const PaddedVec3* const x = particles.position.data();
+    const PaddedVec3* const v = particles.velocity.data();
+    const PaddedVec3* const w = particles.angular_velocity.data();
     const double* const rad = particles.radius.data();
     const double* const mass = particles.mass.data();
-    Vec3* const force = particles.force.data();
-    Vec3* const torque = particles.torque.data();
+    PaddedVec3* const force = particles.force.data();
+    PaddedVec3* const torque = particles.torque.data();
     const std::uint32_t* const first = c.first.data();
     const std::uint32_t* const second = c.second.data();
     physics::FrictionHistory* const friction = c.friction.data();
@@ -112,76 +115,98 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       for (; at < end && count < PairLanes::kLanes; ++at) {
         const std::size_t k = Wet ? at : candidate[at];
         const std::uint32_t i = first[k], j = second[k];
-        const Vec3 d = x[j] - x[i];
+        const lanes::Row d = lanes::load_row(x[j].data()) - lanes::load_row(x[i].data());
+        const lanes::Row d2 = d * d;
         const double reach = rad[i] + rad[j];
         // normal_force is 0 or positive (a NaN position stops the run in this step).
-        bool keep = !(d.squaredNorm() > reach * reach) | (normal_force[k] > 0.0);
+        bool keep = !((d2[0] + d2[1]) + d2[2] > reach * reach) | (normal_force[k] > 0.0);
         if constexpr (Wet) keep = keep | (meniscus[k] != 0) | stretched;
         const std::size_t q = count;
         count += keep;
         L.pair[q] = std::uint32_t(k);
-        L.dx[q] = d.x(), L.dy[q] = d.y(), L.dz[q] = d.z();
+        lanes::store_row(L.centre_line[q], d);
         L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
         L.second_sum[q] = second_sum[k];
       }
-      // The kept lanes' motion and history.
+      // The kept lanes' geometry, motion and history into columns, four lanes at a time
+      // (lanes past `count`, up to the next multiple of four, copy an earlier pair's: L.pair
+      // starts zeroed, and is never left unused).
+      const std::size_t quads = (count + 3) / 4;
+      for (std::size_t g = 0; g < quads; ++g) {
+        // Offsets of the rows, in doubles: spheres' and pair's.
+        std::size_t row_i[4], row_j[4], row_pair[4];
+        for (int l = 0; l < 4; ++l) {
+          const std::size_t p = L.pair[4 * g + l];
+          row_i[l] = 4 * std::size_t(first[p]);
+          row_j[l] = 4 * std::size_t(second[p]);
+          row_pair[l] = 4 * p;
+        }
+        const std::size_t q = 4 * g;
+        const std::size_t lane_rows[4] = {4 * q, 4 * q + 4, 4 * q + 8, 4 * q + 12};
+        lanes::rows_to_columns(L.centre_line[0], lane_rows, L.dx + q, L.dy + q, L.dz + q);
+        lanes::rows_to_columns(v->data(), row_i, L.vix + q, L.viy + q, L.viz + q);
+        lanes::rows_to_columns(v->data(), row_j, L.vjx + q, L.vjy + q, L.vjz + q);
+        lanes::rows_to_columns(w->data(), row_i, L.wix + q, L.wiy + q, L.wiz + q);
+        lanes::rows_to_columns(w->data(), row_j, L.wjx + q, L.wjy + q, L.wjz + q);
+        lanes::rows_to_columns(friction->shear_force.data(), row_pair, L.tx + q, L.ty + q,
+                               L.tz + q);
+      }
       for (std::size_t q = 0; q < count; ++q) {
         const std::size_t p = L.pair[q];
-        const std::uint32_t i = first[p], j = second[p];
-        L.vix[q] = v[i].x(), L.viy[q] = v[i].y(), L.viz[q] = v[i].z();
-        L.vjx[q] = v[j].x(), L.vjy[q] = v[j].y(), L.vjz[q] = v[j].z();
-        L.wix[q] = w[i].x(), L.wiy[q] = w[i].y(), L.wiz[q] = w[i].z();
-        L.wjx[q] = w[j].x(), L.wjy[q] = w[j].y(), L.wjz[q] = w[j].z();
-        const Vec3& t = friction[p].shear_force;
-        L.tx[q] = t.x(), L.ty[q] = t.y(), L.tz[q] = t.z();
         L.kn[q] = normal_stiffness[p];
         L.normal_force[q] = normal_force[p];
       }
       L.evaluate(count, alpha, mu, dt);
+      if constexpr (Wet) {
+        // A wet lane always asks its meniscus (it was kept because it touches, holds a
+        // meniscus, may form a stretched one, or just separated): the force at Un = 0 while
+        // in contact (eq. CapillaryForce), 0 once the bridge is gone or if none formed.
+        for (std::size_t q = 0; q < count; ++q) {
+          const std::size_t p = L.pair[q];
+          const double ri = L.radius_i[q], rj = L.radius_j[q];
+          L.capillary[q] = physics::meniscus_force(*table, ri, rj, L.distance[q] - (ri + rj),
+                                                   stretched, meniscus[p], meniscus_profile[p]);
+        }
+        L.add_capillary(count);
+      }
+      L.form_rows(count);
+      // The new shear forces, four lanes at a time up to the last full four (lanes past
+      // `count` must not write), then one by one.
+      std::size_t q_written = 0;
+      for (; q_written + 4 <= count; q_written += 4) {
+        const std::uint32_t* const p = L.pair + q_written;
+        const std::size_t row_pair[4] = {4 * std::size_t(p[0]), 4 * std::size_t(p[1]),
+                                         4 * std::size_t(p[2]), 4 * std::size_t(p[3])};
+        lanes::columns_to_rows(L.shear_x + q_written, L.shear_y + q_written, L.shear_z + q_written,
+                               friction->shear_force.data(), row_pair);
+      }
+      for (std::size_t q = q_written; q < count; ++q)
+        friction[L.pair[q]].shear_force = Vec3(L.shear_x[q], L.shear_y[q], L.shear_z[q]);
       // Add in pair order. Pairs are sorted by `first`, so the first sphere's sums receive
       // its pairs in memory order, after every pair that has it as second sphere.
       for (std::size_t q = 0; q < count; ++q) {
         const std::size_t p = L.pair[q];
         const std::uint32_t i = first[p];
-        friction[p].shear_force = Vec3(L.shear_x[q], L.shear_y[q], L.shear_z[q]);
         normal_force[p] = L.normal_force[q];
-        Vec3 f(L.fx[q], L.fy[q], L.fz[q]);
-        Vec3 torque_i(L.torque_ix[q], L.torque_iy[q], L.torque_iz[q]);
-        Vec3 torque_j(L.torque_jx[q], L.torque_jy[q], L.torque_jz[q]);
-        if constexpr (Wet) {
-          // A wet lane always asks its meniscus (it was kept because it touches, holds a
-          // meniscus, may form a stretched one, or just separated): the force at Un = 0
-          // while in contact (eq. CapillaryForce), 0 once the bridge is gone or if none
-          // formed.
-          const double ri = L.radius_i[q], rj = L.radius_j[q];
-          const double fcap = physics::meniscus_force(*table, ri, rj, L.distance[q] - (ri + rj),
-                                                      stretched, meniscus[p], meniscus_profile[p]);
-          if (L.normal_force[q] > 0.0) { // touching
-            f -= fcap * Vec3(L.nx[q], L.ny[q], L.nz[q]);
-            block_slip += L.slip[q];
-            block_force += f.norm();
-          } else {
-            if (!(fcap > 0.0)) continue; // no force on this pair
-            // Attractive, along the centre line: j pulled towards i; no torque.
-            f = -(fcap / L.distance[q]) * Vec3(L.dx[q], L.dy[q], L.dz[q]);
-            torque_i.setZero();
-            torque_j.setZero();
-          }
-        } else {
-          if (!(L.normal_force[q] > 0.0)) continue; // just separated: no force
+        const bool touching = L.normal_force[q] > 0.0;
+        // A pair that just separated carries no force; a wet one may still hold a meniscus.
+        if (!(touching || (Wet && L.capillary[q] > 0.0))) continue;
+        if (touching) {
           block_slip += L.slip[q];
           block_force += L.force_norm[q];
         }
-        force[i] -= f;
-        torque[i] += torque_i;
+        lanes::subtract_row(force[i].data(), L.force_row[q]);
+        lanes::add_row(torque[i].data(), L.torque_i_row[q]);
         const std::uint32_t sum = L.second_sum[q];
+        double *force_j, *torque_j;
         if (sum & ContactStore::kCrossLine) {
-          cross_result[sum & ~ContactStore::kCrossLine].force_on_second += f;
-          cross_result[sum & ~ContactStore::kCrossLine].torque_on_second += torque_j;
+          ContactStore::CrossResult& cross = cross_result[sum & ~ContactStore::kCrossLine];
+          force_j = cross.force_on_second.data(), torque_j = cross.torque_on_second.data();
         } else {
-          force[sum] += f;
-          torque[sum] += torque_j;
+          force_j = force[sum].data(), torque_j = torque[sum].data();
         }
+        lanes::add_row(force_j, L.force_row[q]);
+        lanes::add_row(torque_j, L.torque_j_row[q]);
       }
     }
     slip[b] = block_slip;
@@ -201,9 +226,10 @@ struct WallPartial {
 };
 // Cundall's non-viscous local damping: each force component is reduced by λ·|F| against
 // the direction of motion, F_d = F·(1 − λ·sgn(F·v)), v estimated at t (mid-step + a·dt/2).
-inline double damp(double f, double v, double lambda) {
-  const double fv = f * v;
-  const double sign = fv > 0.0 ? 1.0 : (fv < 0.0 ? -1.0 : 0.0); // selects, not int → double
+// On the components of padded rows (a 0 component stays 0).
+inline lanes::Row damp(lanes::Row f, lanes::Row v, double lambda) {
+  const lanes::Row fv = f * v, one = {1.0, 1.0, 1.0, 1.0}, zero = {};
+  const lanes::Row sign = fv > zero ? one : (fv < zero ? -one : zero); // NaN: 0
   return f * (1.0 - lambda * sign);
 }
 struct StepPartial {
@@ -231,11 +257,11 @@ void Simulation::sum_walls_and_integrate() {
   parallel::for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
     // Pointers, walls and partials local to the thread (as in the pair loop): Eigen's
     // stores may alias anything, so values read through the closure would be reloaded.
-    Vec3* const force = particles.force.data();
-    Vec3* const torque = particles.torque.data();
-    Vec3* const velocity = particles.velocity.data();
-    Vec3* const spin = particles.angular_velocity.data();
-    Vec3* const position = particles.position.data();
+    PaddedVec3* const force = particles.force.data();
+    PaddedVec3* const torque = particles.torque.data();
+    PaddedVec3* const velocity = particles.velocity.data();
+    PaddedVec3* const spin = particles.angular_velocity.data();
+    PaddedVec3* const position = particles.position.data();
     const double* const radius = particles.radius.data();
     const double* const mass = particles.mass.data();
     const double* const inertia = particles.inertia.data();
@@ -250,8 +276,9 @@ void Simulation::sum_walls_and_integrate() {
     // whose trip count of 0, 1, 2... would mispredict).
     for (std::uint32_t e = cross_offset[begin]; e < cross_offset[end]; ++e) {
       const ContactStore::CrossResult& r = cross[cross_slot[e]];
-      force[cross_owner[e]] += r.force_on_second; // −0.0 from a pair without force: adds nothing
-      torque[cross_owner[e]] += r.torque_on_second;
+      // −0.0 from a pair without force: adds nothing.
+      lanes::add_row(force[cross_owner[e]].data(), r.force_on_second.data());
+      lanes::add_row(torque[cross_owner[e]].data(), r.torque_on_second.data());
     }
     // Walls = infinite-radius limit of the normal law; frictionless, so no torque. A first
     // pass without jumps lists the spheres that touch a wall (a fifth of a dense sample, in runs
@@ -264,7 +291,7 @@ void Simulation::sum_walls_and_integrate() {
     const std::size_t m = end - begin;
 #pragma omp simd
     for (std::size_t p = 0; p < m; ++p) {
-      const double* const xp = X0 + 3 * p;
+      const double* const xp = X0 + 4 * p;
       const double rp = radius[begin + p];
       double closest = std::numeric_limits<double>::infinity(); // the overlaps tested below
       for (int a = 0; a < 3; ++a) {
@@ -302,45 +329,35 @@ void Simulation::sum_walls_and_integrate() {
       }
     }
 
-    // Integration, on the block's components as flat arrays (x, y, z of every sphere in
-    // turn): one jump-free SIMD loop; then the per-sphere tallies in sphere order.
-    const std::size_t components = 3 * m;
-    alignas(64) double step_m[3 * parallel::kBlock], step_i[3 * parallel::kBlock];
-    alignas(64) double work_f[3 * parallel::kBlock], work_t[3 * parallel::kBlock];
-#pragma omp simd
-    for (std::size_t p = 0; p < m; ++p) {
-      const double dt_m = dt / mass[begin + p], dt_i = dt / inertia[begin + p];
-      for (int a = 0; a < 3; ++a) step_m[3 * p + a] = dt_m, step_i[3 * p + a] = dt_i;
-    }
-    double* F = force[begin].data();
-    double* T = torque[begin].data();
-    double* V = velocity[begin].data();
-    double* W = spin[begin].data();
-    double* X = position[begin].data();
-    // 0 while every new component is finite; NaN (0·Inf, 0·NaN) once one is not, in any
-    // summation order, which the SIMD reduction may choose.
-    double nonfinite = 0.0;
-#pragma omp simd reduction(+ : nonfinite)
-    for (std::size_t e = 0; e < components; ++e) {
-      const double f = F[e], t = T[e], v = V[e], w = W[e];
-      const double fd = damp(f, v + 0.5 * step_m[e] * f, lambda);
-      const double td = damp(t, w + 0.5 * step_i[e] * t, lambda);
-      const double v_new = v + step_m[e] * fd, w_new = w + step_i[e] * td;
-      work_f[e] = (f - fd) * (v + v_new); // damping work terms at mid-step velocity
-      work_t[e] = (t - td) * (w + w_new);
-      V[e] = v_new;
-      W[e] = w_new;
-      const double x_new = X[e] + dt * v_new;
-      X[e] = x_new;
+    // Integration, sphere by sphere on padded rows (every component at once, the padding
+    // computing 0s from 0s), without jumps; the tallies in sphere order.
+    // 0 while every new component is finite; NaN (0·Inf, 0·NaN) once one is not.
+    lanes::Row nonfinite = {};
+    for (std::size_t p = begin; p < end; ++p) {
+      using lanes::load_row, lanes::store_row;
+      const double dt_m = dt / mass[p], dt_i = dt / inertia[p];
+      const lanes::Row f = load_row(force[p].data()), t = load_row(torque[p].data());
+      const lanes::Row v = load_row(velocity[p].data()), w = load_row(spin[p].data());
+      const lanes::Row fd = damp(f, v + 0.5 * dt_m * f, lambda);
+      const lanes::Row td = damp(t, w + 0.5 * dt_i * t, lambda);
+      const lanes::Row v_new = v + dt_m * fd, w_new = w + dt_i * td;
+      // Damping work at mid-step velocity.
+      const lanes::Row work_f = (f - fd) * (v + v_new), work_t = (t - td) * (w + w_new);
+      store_row(velocity[p].data(), v_new);
+      store_row(spin[p].data(), w_new);
+      const lanes::Row x_new = load_row(position[p].data()) + dt * v_new;
+      store_row(position[p].data(), x_new);
       nonfinite += 0.0 * x_new + 0.0 * v_new + 0.0 * w_new;
+      // ((f0 + f1) + f2) + ((t0 + t1) + t2), the scalar order, with two lanes at once.
+      const lanes::Row ft_even = __builtin_shufflevector(work_f, work_t, 0, 4, 2, 6);
+      const lanes::Row ft_odd = __builtin_shufflevector(work_f, work_t, 1, 5, 3, 7);
+      const lanes::Row pairs = ft_even + ft_odd; // f0+f1, t0+t1, f2+0, t2+0
+      const lanes::Row sums = pairs + __builtin_shufflevector(pairs, pairs, 2, 3, 2, 3);
+      sp.damping_work += 0.5 * dt * (sums[0] + sums[1]);
+      if (gravity) sp.gravity_work += mass[p] * g.dot(velocity[p]) * dt;
     }
-    for (std::size_t p = 0; p < m; ++p) {
-      const double* wf = work_f + 3 * p;
-      const double* wt = work_t + 3 * p;
-      sp.damping_work += 0.5 * dt * (((wf[0] + wf[1]) + wf[2]) + ((wt[0] + wt[1]) + wt[2]));
-      if (gravity) sp.gravity_work += mass[begin + p] * g.dot(velocity[begin + p]) * dt;
-    }
-    if (!(nonfinite == 0.0)) // the first sphere of the block with a non-finite component
+    if (!(nonfinite[0] == 0.0 && nonfinite[1] == 0.0 && nonfinite[2] == 0.0))
+      // the first sphere of the block with a non-finite component
       for (std::size_t p = begin; p < end && sp.first_bad == ~std::size_t(0); ++p)
         if (!(position[p].allFinite() && velocity[p].allFinite() && spin[p].allFinite()))
           sp.first_bad = p;

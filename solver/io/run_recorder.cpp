@@ -1,5 +1,6 @@
 #include "io/run_recorder.hpp"
 #include "engine/capillary_state.hpp"
+#include "io/vector_rows.hpp"
 
 namespace pendular::io {
 
@@ -104,8 +105,9 @@ void RunRecorder::snapshot(const Simulation& sim, const std::string& label, int 
   h5::write_attr(s, "label", label);
   const Particles& P = sim.particles;
   const std::size_t n = P.size();
-  auto put3 = [&](const char* name, const std::vector<Vec3>& v) {
-    h5::write_dataset(s, name, v.empty() ? nullptr : v[0].data(), {v.size(), 3});
+  auto put3 = [&](const char* name, const auto& v) {
+    const std::vector<double> rows = to_rows(v);
+    h5::write_dataset(s, name, rows.empty() ? nullptr : rows.data(), {v.size(), 3});
   };
   put3("position", P.position);
   put3("velocity", P.velocity);

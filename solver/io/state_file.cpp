@@ -1,23 +1,13 @@
 #include "io/state_file.hpp"
+#include "io/vector_rows.hpp"
 #include "runfile/h5file.hpp"
 #include <filesystem>
 
 namespace pendular::io {
 
 namespace {
-std::vector<double> flatten(const std::vector<Vec3>& v) {
-  std::vector<double> out(3 * v.size());
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int a = 0; a < 3; ++a) out[3 * i + a] = v[i][a];
-  return out;
-}
-std::vector<Vec3> unflatten(const std::vector<double>& d) {
-  std::vector<Vec3> out(d.size() / 3);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = Vec3(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
-  return out;
-}
-void put3(hid_t g, const char* name, const std::vector<Vec3>& v) {
-  const auto f = flatten(v);
+template <class V> void put3(hid_t g, const char* name, const std::vector<V>& v) {
+  const auto f = to_rows(v);
   h5::write_dataset(g, name, f.data(), {v.size(), 3});
 }
 void put1(hid_t g, const char* name, const std::vector<double>& v) {
@@ -94,9 +84,9 @@ void load_state(Simulation& sim, const std::string& path) {
                     "; this build reads " + std::to_string(kStateFormatVersion));
   Particles& P = sim.particles;
   P = Particles{};
-  P.position = unflatten(h5::read_doubles(s, "position"));
-  P.velocity = unflatten(h5::read_doubles(s, "velocity"));
-  P.angular_velocity = unflatten(h5::read_doubles(s, "angular_velocity"));
+  P.position = from_rows<PaddedVec3>(h5::read_doubles(s, "position"));
+  P.velocity = from_rows<PaddedVec3>(h5::read_doubles(s, "velocity"));
+  P.angular_velocity = from_rows<PaddedVec3>(h5::read_doubles(s, "angular_velocity"));
   P.radius = h5::read_doubles(s, "radius");
   P.mass = h5::read_doubles(s, "mass");
   const std::size_t n = P.radius.size();
@@ -137,7 +127,7 @@ void load_state(Simulation& sim, const std::string& path) {
   // both lists contain every touching pair, histories are carried over by pair, and
   // per-particle sums run over touching pairs in (first, second) order in both.
   const auto pairs = h5::read_ints(s, "contact_pair");
-  const auto shear = unflatten(h5::read_doubles(s, "tangential_force"));
+  const auto shear = from_rows(h5::read_doubles(s, "tangential_force"));
   std::vector<std::uint32_t> first(pairs.size() / 2), second(pairs.size() / 2);
   for (std::size_t k = 0; k < first.size(); ++k) {
     first[k] = std::uint32_t(pairs[2 * k]);

@@ -29,7 +29,7 @@ void write_polydata(vtkPolyData* data, const std::string& path) {
   std::filesystem::rename(part, path);
 }
 
-vtkNew<vtkDoubleArray> vector_array(const char* name, const std::vector<Vec3>& v) {
+vtkNew<vtkDoubleArray> vector_array(const char* name, const SphereVectors& v) {
   vtkNew<vtkDoubleArray> a;
   a->SetName(name);
   a->SetNumberOfComponents(3);

@@ -50,7 +50,7 @@ struct PairGeometry {
 
 /// History of the frictional slot: the tangential force on j (force on i is its opposite).
 struct FrictionHistory {
-  Vec3 shear_force = Vec3::Zero();
+  PaddedVec3 shear_force; // N, on j; padded, so the step moves it as one row
 };
 
 /// What one evaluation produced: force on j (on i: the opposite) and slip dissipation.

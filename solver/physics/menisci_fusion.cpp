@@ -4,7 +4,7 @@
 
 namespace pendular::physics {
 
-std::vector<std::uint8_t> detect_fused_menisci(const std::vector<Vec3>& x,
+std::vector<std::uint8_t> detect_fused_menisci(const SphereVectors& x,
                                                const std::vector<MeniscusGeometry>& m) {
   const std::size_t n = x.size();
   // Menisci per grain (CSR), each entry: meniscus index and which end is this grain.

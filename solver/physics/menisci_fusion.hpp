@@ -16,7 +16,7 @@ struct MeniscusGeometry {
 };
 
 /// fused[m] = 1 if meniscus m overlaps another meniscus on either of its grains.
-std::vector<std::uint8_t> detect_fused_menisci(const std::vector<Vec3>& position,
+std::vector<std::uint8_t> detect_fused_menisci(const SphereVectors& position,
                                                const std::vector<MeniscusGeometry>& menisci);
 
 } // namespace pendular::physics

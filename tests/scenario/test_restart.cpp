@@ -54,7 +54,7 @@ TEST(Restart, ContinuedRunEqualsUninterruptedRunBitwise) {
   ASSERT_GT(second.contacts.touching_count(), 100u);
   advance(second, 2000);
 
-  const std::size_t bytes = whole.particles.size() * sizeof(Vec3);
+  const std::size_t bytes = whole.particles.size() * sizeof(PaddedVec3);
   EXPECT_EQ(std::memcmp(whole.particles.position.data(), second.particles.position.data(), bytes),
             0);
   EXPECT_EQ(std::memcmp(whole.particles.angular_velocity.data(),

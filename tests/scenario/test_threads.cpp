@@ -30,7 +30,7 @@ TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalState) {
   ASSERT_EQ(a.step_count, 3000);
   ASSERT_GT(a.contacts.touching_count(), 1000u); // a real contact network formed
   ASSERT_EQ(a.particles.size(), b.particles.size());
-  const std::size_t bytes = a.particles.size() * sizeof(Vec3);
+  const std::size_t bytes = a.particles.size() * sizeof(PaddedVec3);
   EXPECT_EQ(std::memcmp(a.particles.position.data(), b.particles.position.data(), bytes), 0);
   EXPECT_EQ(std::memcmp(a.particles.velocity.data(), b.particles.velocity.data(), bytes), 0);
   EXPECT_EQ(
@@ -38,4 +38,27 @@ TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalState) {
       0);
   EXPECT_EQ(std::memcmp(a.walls.upper.data(), b.walls.upper.data(), sizeof(double) * 3), 0);
   EXPECT_EQ(a.energy.slip_dissipation, b.energy.slip_dissipation);
+}
+
+// The per-sphere arrays and the shear histories are padded to four doubles, and the step
+// does its arithmetic on whole rows, padding included (engine/vec.hpp): the padding is 0
+// at construction and 0 ± 0, 0 · x (x finite) keep it 0. A step that let anything else into
+// it (a force or a meniscus term with a non-zero fourth component, a non-finite factor)
+// would show here after 3,000 steps of compaction with walls, rebuilds and slip.
+TEST(Threads, PaddingOfTheSphereAndPairRowsStaysZero) {
+  const Simulation s = run(2);
+  parallel::set_threads(1);
+  ASSERT_EQ(s.step_count, 3000);
+  const Particles& p = s.particles;
+  std::size_t nonzero = 0;
+  for (const SphereVectors* a :
+       {&p.position, &p.velocity, &p.angular_velocity, &p.force, &p.torque})
+    for (const PaddedVec3& v : *a) nonzero += v.padding != 0.0;
+  for (const physics::FrictionHistory& h : s.contacts.friction)
+    nonzero += h.shear_force.padding != 0.0;
+  EXPECT_EQ(nonzero, 0u);
+  // The rows do carry values: a sample in motion with sheared contacts.
+  double shear = 0.0;
+  for (const physics::FrictionHistory& h : s.contacts.friction) shear += h.shear_force.norm();
+  EXPECT_GT(shear, 0.0);
 }

@@ -122,8 +122,8 @@ TEST(NeighbourGrid, StalenessEqualsBothDisplacementChecks) {
   std::normal_distribution<double> step(0.0, 0.0001);
   NeighbourGrid g(0.01, 0.0);
   ContactStore c;
-  std::vector<Vec3> at_build, at_selection;
-  auto moved_beyond = [&](const std::vector<Vec3>& ref, double limit) {
+  SphereVectors at_build, at_selection;
+  auto moved_beyond = [&](const SphereVectors& ref, double limit) {
     if (ref.size() != p.size()) return true;
     for (std::size_t i = 0; i < ref.size(); ++i)
       if ((p.position[i] - ref[i]).norm() > limit) return true;
@@ -151,7 +151,7 @@ TEST(NeighbourGrid, StalenessEqualsBothDisplacementChecks) {
   // A wet rebuild after the particles moved away, then a return to the last selection's
   // positions: nothing moved since that selection, yet the list (built in between) is stale.
   c.refresh(g, p, true);
-  const std::vector<Vec3> selected = p.position;
+  const SphereVectors selected = p.position;
   for (auto& x : p.position) x += Vec3(0.6 * g.skin(), 0.0, 0.0);
   c.refresh(g, p, false); // rebuilds, selects nothing
   p.position = selected;

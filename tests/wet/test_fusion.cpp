@@ -10,7 +10,7 @@ using namespace pendular;
 TEST(MenisciFusion, MatchesBruteForce) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Vec3> x;
+  SphereVectors x;
   for (int i = 0; i < 60; ++i) x.emplace_back(u(rng), u(rng), u(rng));
   std::vector<physics::MeniscusGeometry> m;
   for (std::uint32_t i = 0; i < 60; ++i)
