@@ -226,12 +226,19 @@ struct WallPartial {
 };
 // Cundall's non-viscous local damping: each force component is reduced by λ·|F| against
 // the direction of motion, F_d = F·(1 − λ·sgn(F·v)), v estimated at t (mid-step + a·dt/2).
-// On the components of padded rows (a 0 component stays 0).
-inline lanes::Row damp(lanes::Row f, lanes::Row v, double lambda) {
-  const lanes::Row fv = f * v, one = {1.0, 1.0, 1.0, 1.0}, zero = {};
-  const lanes::Row sign = fv > zero ? one : (fv < zero ? -one : zero); // NaN: 0
-  return f * (1.0 - lambda * sign);
-}
+// On the components of padded rows (a 0 component stays 0). The factor 1 − λ·sgn is one of
+// three constants, chosen per component: 1 − λ·1 and 1 − λ·(−1) round to the same doubles
+// as 1 − λ and 1 + λ, and 1 − λ·0 is 1.
+struct LocalDamping {
+  lanes::Row against, along, none; // 1 − λ, 1 + λ, 1 in every component
+  explicit LocalDamping(double lambda)
+      : against{1.0 - lambda, 1.0 - lambda, 1.0 - lambda, 1.0 - lambda},
+        along{1.0 + lambda, 1.0 + lambda, 1.0 + lambda, 1.0 + lambda}, none{1.0, 1.0, 1.0, 1.0} {}
+  lanes::Row operator()(lanes::Row f, lanes::Row v) const {
+    const lanes::Row fv = f * v, zero = {};
+    return f * (fv > zero ? against : (fv < zero ? along : none)); // NaN: none
+  }
+};
 struct StepPartial {
   double damping_work = 0.0;
   double gravity_work = 0.0;
@@ -333,13 +340,14 @@ void Simulation::sum_walls_and_integrate() {
     // computing 0s from 0s), without jumps; the tallies in sphere order.
     // 0 while every new component is finite; NaN (0·Inf, 0·NaN) once one is not.
     lanes::Row nonfinite = {};
+    const LocalDamping damp(lambda);
     for (std::size_t p = begin; p < end; ++p) {
       using lanes::load_row, lanes::store_row;
       const double dt_m = dt / mass[p], dt_i = dt / inertia[p];
       const lanes::Row f = load_row(force[p].data()), t = load_row(torque[p].data());
       const lanes::Row v = load_row(velocity[p].data()), w = load_row(spin[p].data());
-      const lanes::Row fd = damp(f, v + 0.5 * dt_m * f, lambda);
-      const lanes::Row td = damp(t, w + 0.5 * dt_i * t, lambda);
+      const lanes::Row fd = damp(f, v + 0.5 * dt_m * f);
+      const lanes::Row td = damp(t, w + 0.5 * dt_i * t);
       const lanes::Row v_new = v + dt_m * fd, w_new = w + dt_i * td;
       // Damping work at mid-step velocity.
       const lanes::Row work_f = (f - fd) * (v + v_new), work_t = (t - td) * (w + w_new);
