@@ -18,6 +18,12 @@ option(PENDULAR_BUILD_RENDER "Build the headless renderer (VTK rendering, OSMesa
 option(PENDULAR_BUILD_BRIDGE "Build the liquid-bridge library and its CLI" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC notes, once per file, that 32-byte vectors (the engine's padded rows,
+# engine/lane_transpose.hpp) were passed by value differently before GCC 4.6 when AVX is
+# off: nothing here passes them across a library boundary.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-psabi)
+endif()
 # Neither flag changes a computed value: sqrt need not set errno, and floating-point
 # operations are taken not to trap (IEEE non-stop arithmetic, which the code assumes
 # anyway). Both are needed for the pair kernel's jump-free loop (engine/pair_lanes.hpp) to

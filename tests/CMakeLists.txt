@@ -23,7 +23,7 @@ gtest_discover_tests(pendular_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 # The same moves built without AVX: the scalar fallback that a build for a machine
 # without AVX uses is held to the same placements.
 add_executable(pendular_lane_fallback_tests unit/test_lane_transpose.cpp)
-target_compile_options(pendular_lane_fallback_tests PRIVATE -mno-avx -Wno-psabi)
+target_compile_options(pendular_lane_fallback_tests PRIVATE -mno-avx)
 target_include_directories(pendular_lane_fallback_tests PRIVATE ${CMAKE_SOURCE_DIR}/solver)
 target_link_libraries(pendular_lane_fallback_tests PRIVATE GTest::gtest_main)
 gtest_discover_tests(pendular_lane_fallback_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
