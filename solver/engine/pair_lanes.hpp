@@ -1,11 +1,12 @@
 #pragma once
 // The pair loop's structure-of-arrays chunk. The step runs over its pairs in chunks of
-// kLanes pairs that carry a force or must forget one: a scalar gather skips the others and
-// copies what the contact law needs into the chunk's columns, jump-free loops evaluate
-// contact kinematics and the law on every lane at once (SIMD), and a scalar pass adds the
-// results to the spheres in pair order (engine/simulation.cpp). Lanes that do not touch (a
-// meniscus holding a pair apart, a pair that just separated) are evaluated too and their
-// elastic results dropped by a select.
+// kLanes pairs that carry a force or must forget one: a scalar gather skips the others,
+// what the contact law needs is moved into the chunk's columns four lanes at a time (4 × 4
+// transposes of the spheres' padded rows, engine/lane_transpose.hpp), jump-free loops
+// evaluate contact kinematics and the law on every lane at once (SIMD), and a scalar pass
+// adds the results, as rows, to the spheres in pair order (engine/simulation.cpp). Lanes that do
+// not touch (a meniscus holding a pair apart, a pair that just separated) are evaluated too and
+// their elastic results dropped by a select.
 //
 // Every lane does the operations of the scalar law (physics/elastic_coulomb.hpp) in the
 // same order, so the chunked step gives the same bits as a pair-by-pair one.

@@ -1,6 +1,7 @@
 #pragma once
 // Vector types shared by the engine. Eigen's 3-vectors of doubles are not over-aligned,
-// so they sit in std::vector without an aligned allocator.
+// and the padded one's 32-byte alignment is honoured by std::allocator (C++17 aligned new),
+// so both sit in std::vector without Eigen's aligned allocator.
 #include <Eigen/Core>
 #include <Eigen/Geometry> // cross products
 #include <vector>
