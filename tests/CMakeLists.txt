@@ -26,7 +26,9 @@ add_executable(pendular_lane_fallback_tests unit/test_lane_transpose.cpp)
 target_compile_options(pendular_lane_fallback_tests PRIVATE -mno-avx)
 target_include_directories(pendular_lane_fallback_tests PRIVATE ${CMAKE_SOURCE_DIR}/solver)
 target_link_libraries(pendular_lane_fallback_tests PRIVATE GTest::gtest_main)
-gtest_discover_tests(pendular_lane_fallback_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# (prefixed: a build without AVX registers the same test names in both executables)
+gtest_discover_tests(pendular_lane_fallback_tests TEST_PREFIX fallback. DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit ENVIRONMENT "${PENDULAR_TEST_ENV}")
 
 add_executable(pendular_scenario_tests
   scenario/test_collision.cpp

@@ -1,9 +1,10 @@
 #pragma once
 // Moves between a sphere's padded 3-vector (PaddedVec3, x y z 0: a "row") and the pair
 // loop's lane columns (PairLanes: one column per component, lane q at index q), four lanes
-// at a time. With AVX a 4 × 4 transpose does it in about a dozen instructions where
-// element-wise copies take 24; without AVX the same moves are made one double at a time.
-// Moves only: no arithmetic, so the bits do not depend on which version is built.
+// at a time, and arithmetic on whole rows. With AVX a 4 × 4 transpose does a move in about
+// a dozen instructions where element-wise copies take 24; without AVX the same moves are
+// made one double at a time. The moves do no arithmetic and the row operations are the
+// scalar operations per component, so the bits do not depend on which version is built.
 #include <cstddef>
 #if defined(__AVX__)
 #include <immintrin.h>

@@ -37,9 +37,7 @@ struct PairLanes {
   // new one, 0 when not touching, else at least the smallest positive double (a touching
   // pair reports a positive normal force even at zero overlap).
   alignas(64) double normal_force[kLanes];
-  // Index in the contact store. Zeroed at construction, so that lanes past the chunk's count
-  // always name a pair of the store (moves of four lanes at a time read them).
-  std::uint32_t pair[kLanes] = {};
+  std::uint32_t pair[kLanes]; // index in the contact store
   // Where the force and torque on the second sphere are added: its own sums (this is the
   // sphere's index), or the pair's line in ContactStore::cross_result (second sphere in a
   // later block; this is ContactStore::kCrossLine | the line).
@@ -60,9 +58,9 @@ struct PairLanes {
   // point in the middle of the overlap, N·m.
   alignas(64) double torque_ix[kLanes], torque_iy[kLanes], torque_iz[kLanes];
   alignas(64) double torque_jx[kLanes], torque_jy[kLanes], torque_jz[kLanes];
-  alignas(64) double slip[kLanes];       // J, this step
-  alignas(64) double force_norm[kLanes]; // |contact force| of a touching lane, N
-  alignas(64) double capillary[kLanes];  // wet: attractive meniscus force magnitude, N
+  alignas(64) double slip[kLanes];           // J, this step
+  alignas(64) double force_norm[kLanes];     // |contact force| of a touching lane, N
+  alignas(64) double meniscus_force[kLanes]; // wet: attractive magnitude, N
   // The force on j and the two torques as padded rows (x y z 0), for the sums.
   alignas(64) double force_row[kLanes][4];
   alignas(64) double torque_i_row[kLanes][4], torque_j_row[kLanes][4];
@@ -163,14 +161,14 @@ struct PairLanes {
     }
   }
 
-  /// Wet lanes: the meniscus force (capillary, set by the caller) added to the contact force
+  /// Wet lanes: the meniscus force (set by the caller) added to the contact force
   /// of a touching lane along the normal (eq. CapillaryForce: the bridge at Un = 0 while in
   /// contact); on a lane that does not touch, the whole force: attractive, along the centre
   /// line (j pulled towards i), no torque. |F| of a touching lane includes it.
   void add_capillary(std::size_t count) {
 #pragma omp simd
     for (std::size_t q = 0; q < count; ++q) {
-      const double f = capillary[q];
+      const double f = meniscus_force[q];
       const bool touch = normal_force[q] > 0.0;
       const double pull = -(f / distance[q]);
       const double gx = touch ? fx[q] - f * nx[q] : pull * dx[q];

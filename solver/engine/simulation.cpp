@@ -96,7 +96,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     // pair adds its result to it if it carries one.
     std::fill(cross_result + c.block_cross_offset[b], cross_result + c.block_cross_offset[b + 1],
               ContactStore::kNoForce);
-    PairLanes L; // on the thread's stack, 20 KB
+    PairLanes L; // on the thread's stack, 31 KB
     double block_slip = 0.0, block_force = 0.0;
     // A dry step looks at its contact candidates only (the pairs that can touch before the
     // next selection, ContactStore::select_candidates); a wet one at every pair of the list.
@@ -128,35 +128,41 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
         L.second_sum[q] = second_sum[k];
       }
-      // The kept lanes' geometry, motion and history into columns, four lanes at a time
-      // (lanes past `count`, up to the next multiple of four, copy an earlier pair's: L.pair
-      // starts zeroed, and is never left unused).
-      const std::size_t quads = (count + 3) / 4;
-      for (std::size_t g = 0; g < quads; ++g) {
-        // Offsets of the rows, in doubles: spheres' and pair's.
-        std::size_t row_i[4], row_j[4], row_pair[4];
+      if (count == 0) continue;
+      // Lanes past `count`, up to the next multiple of four, repeat the last kept lane: the
+      // four-lane moves and the evaluation read and compute them (their results are never
+      // used), and the pair they name is of this block, which no other thread writes.
+      const std::size_t lanes_used = (count + 3) / 4 * 4;
+      for (std::size_t q = count; q < lanes_used; ++q) {
+        L.pair[q] = L.pair[count - 1];
+        std::copy_n(L.centre_line[count - 1], 4, L.centre_line[q]);
+        L.radius_i[q] = L.radius_i[count - 1], L.radius_j[q] = L.radius_j[count - 1];
+      }
+      // The lanes' geometry, motion and history into columns, four lanes at a time.
+      for (std::size_t q = 0; q < lanes_used; q += 4) {
+        // Where the rows start, in doubles: the spheres', the pair's, the lane's own.
+        std::size_t offset_i[4], offset_j[4], offset_pair[4], offset_lane[4];
         for (int l = 0; l < 4; ++l) {
-          const std::size_t p = L.pair[4 * g + l];
-          row_i[l] = 4 * std::size_t(first[p]);
-          row_j[l] = 4 * std::size_t(second[p]);
-          row_pair[l] = 4 * p;
+          const std::size_t p = L.pair[q + l];
+          offset_i[l] = 4 * std::size_t(first[p]);
+          offset_j[l] = 4 * std::size_t(second[p]);
+          offset_pair[l] = 4 * p;
+          offset_lane[l] = 4 * (q + l);
         }
-        const std::size_t q = 4 * g;
-        const std::size_t lane_rows[4] = {4 * q, 4 * q + 4, 4 * q + 8, 4 * q + 12};
-        lanes::rows_to_columns(L.centre_line[0], lane_rows, L.dx + q, L.dy + q, L.dz + q);
-        lanes::rows_to_columns(v->data(), row_i, L.vix + q, L.viy + q, L.viz + q);
-        lanes::rows_to_columns(v->data(), row_j, L.vjx + q, L.vjy + q, L.vjz + q);
-        lanes::rows_to_columns(w->data(), row_i, L.wix + q, L.wiy + q, L.wiz + q);
-        lanes::rows_to_columns(w->data(), row_j, L.wjx + q, L.wjy + q, L.wjz + q);
-        lanes::rows_to_columns(friction->shear_force.data(), row_pair, L.tx + q, L.ty + q,
+        lanes::rows_to_columns(L.centre_line[0], offset_lane, L.dx + q, L.dy + q, L.dz + q);
+        lanes::rows_to_columns(v->data(), offset_i, L.vix + q, L.viy + q, L.viz + q);
+        lanes::rows_to_columns(v->data(), offset_j, L.vjx + q, L.vjy + q, L.vjz + q);
+        lanes::rows_to_columns(w->data(), offset_i, L.wix + q, L.wiy + q, L.wiz + q);
+        lanes::rows_to_columns(w->data(), offset_j, L.wjx + q, L.wjy + q, L.wjz + q);
+        lanes::rows_to_columns(friction->shear_force.data(), offset_pair, L.tx + q, L.ty + q,
                                L.tz + q);
       }
-      for (std::size_t q = 0; q < count; ++q) {
+      for (std::size_t q = 0; q < lanes_used; ++q) {
         const std::size_t p = L.pair[q];
         L.kn[q] = normal_stiffness[p];
         L.normal_force[q] = normal_force[p];
       }
-      L.evaluate(count, alpha, mu, dt);
+      L.evaluate(lanes_used, alpha, mu, dt);
       if constexpr (Wet) {
         // A wet lane always asks its meniscus (it was kept because it touches, holds a
         // meniscus, may form a stretched one, or just separated): the force at Un = 0 while
@@ -164,8 +170,9 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         for (std::size_t q = 0; q < count; ++q) {
           const std::size_t p = L.pair[q];
           const double ri = L.radius_i[q], rj = L.radius_j[q];
-          L.capillary[q] = physics::meniscus_force(*table, ri, rj, L.distance[q] - (ri + rj),
-                                                   stretched, meniscus[p], meniscus_profile[p]);
+          L.meniscus_force[q] =
+              physics::meniscus_force(*table, ri, rj, L.distance[q] - (ri + rj), stretched,
+                                      meniscus[p], meniscus_profile[p]);
         }
         L.add_capillary(count);
       }
@@ -175,10 +182,10 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       std::size_t q_written = 0;
       for (; q_written + 4 <= count; q_written += 4) {
         const std::uint32_t* const p = L.pair + q_written;
-        const std::size_t row_pair[4] = {4 * std::size_t(p[0]), 4 * std::size_t(p[1]),
-                                         4 * std::size_t(p[2]), 4 * std::size_t(p[3])};
+        const std::size_t offset_pair[4] = {4 * std::size_t(p[0]), 4 * std::size_t(p[1]),
+                                            4 * std::size_t(p[2]), 4 * std::size_t(p[3])};
         lanes::columns_to_rows(L.shear_x + q_written, L.shear_y + q_written, L.shear_z + q_written,
-                               friction->shear_force.data(), row_pair);
+                               friction->shear_force.data(), offset_pair);
       }
       for (std::size_t q = q_written; q < count; ++q)
         friction[L.pair[q]].shear_force = Vec3(L.shear_x[q], L.shear_y[q], L.shear_z[q]);
@@ -190,7 +197,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         normal_force[p] = L.normal_force[q];
         const bool touching = L.normal_force[q] > 0.0;
         // A pair that just separated carries no force; a wet one may still hold a meniscus.
-        if (!(touching || (Wet && L.capillary[q] > 0.0))) continue;
+        if (!(touching || (Wet && L.meniscus_force[q] > 0.0))) continue;
         if (touching) {
           block_slip += L.slip[q];
           block_force += L.force_norm[q];
@@ -230,13 +237,16 @@ struct WallPartial {
 // three constants, chosen per component: 1 − λ·1 and 1 − λ·(−1) round to the same doubles
 // as 1 − λ and 1 + λ, and 1 − λ·0 is 1.
 struct LocalDamping {
-  lanes::Row against, along, none; // 1 − λ, 1 + λ, 1 in every component
+  // The factor when the force component drives the motion (F·v > 0: 1 − λ), opposes it
+  // (1 + λ), or neither (1), in every component.
+  lanes::Row driving, opposing, neither;
   explicit LocalDamping(double lambda)
-      : against{1.0 - lambda, 1.0 - lambda, 1.0 - lambda, 1.0 - lambda},
-        along{1.0 + lambda, 1.0 + lambda, 1.0 + lambda, 1.0 + lambda}, none{1.0, 1.0, 1.0, 1.0} {}
+      : driving{1.0 - lambda, 1.0 - lambda, 1.0 - lambda, 1.0 - lambda},
+        opposing{1.0 + lambda, 1.0 + lambda, 1.0 + lambda, 1.0 + lambda}, neither{1.0, 1.0, 1.0,
+                                                                                  1.0} {}
   lanes::Row operator()(lanes::Row f, lanes::Row v) const {
     const lanes::Row fv = f * v, zero = {};
-    return f * (fv > zero ? against : (fv < zero ? along : none)); // NaN: none
+    return f * (fv > zero ? driving : (fv < zero ? opposing : neither)); // NaN: neither
   }
 };
 struct StepPartial {
@@ -356,11 +366,13 @@ void Simulation::sum_walls_and_integrate() {
       const lanes::Row x_new = load_row(position[p].data()) + dt * v_new;
       store_row(position[p].data(), x_new);
       nonfinite += 0.0 * x_new + 0.0 * v_new + 0.0 * w_new;
-      // ((f0 + f1) + f2) + ((t0 + t1) + t2), the scalar order, with two lanes at once.
+      // ((f0 + f1) + f2) + ((t0 + t1) + t2), the scalar order, two lanes at once. The
+      // shuffles add the padding's +0 to f2 and t2, which turns a −0 into +0 only; that
+      // reaches the tally (which starts at +0) as the same bits.
       const lanes::Row ft_even = __builtin_shufflevector(work_f, work_t, 0, 4, 2, 6);
       const lanes::Row ft_odd = __builtin_shufflevector(work_f, work_t, 1, 5, 3, 7);
-      const lanes::Row pairs = ft_even + ft_odd; // f0+f1, t0+t1, f2+0, t2+0
-      const lanes::Row sums = pairs + __builtin_shufflevector(pairs, pairs, 2, 3, 2, 3);
+      const lanes::Row partial = ft_even + ft_odd; // f0+f1, t0+t1, f2+0, t2+0
+      const lanes::Row sums = partial + __builtin_shufflevector(partial, partial, 2, 3, 2, 3);
       sp.damping_work += 0.5 * dt * (sums[0] + sums[1]);
       if (gravity) sp.gravity_work += mass[p] * g.dot(velocity[p]) * dt;
     }

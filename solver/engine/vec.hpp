@@ -11,10 +11,11 @@ using Vec3 = Eigen::Vector3d;
 
 /// A sphere's 3-vector in four doubles, 32-byte aligned, the fourth held at 0: the
 /// per-sphere arrays of Particles use it, so that the step moves a sphere's vector with one
-/// 256-bit load or store and transposes four of them with a few shuffles
-/// (engine/lane_transpose.hpp). It is a Vec3 in every expression; the padding is never
-/// written except by copies of another PaddedVec3, so it stays 0 and the SIMD lanes that
-/// carry it compute 0s.
+/// 256-bit load or store (two with SSE2 only) and transposes four of them with a few
+/// shuffles (engine/lane_transpose.hpp). It is a Vec3 in every expression. The padding is
+/// written only by copies of another PaddedVec3 and by the engine's row operations, which
+/// write 0 there (0 ± 0, 0 · finite, transposes that insert 0), so it stays 0 and the SIMD
+/// lanes that carry it compute 0s.
 ///
 /// A PaddedVec3* converts to a Vec3* (base class) but does not index like one: arrays of
 /// PaddedVec3 are read through PaddedVec3 pointers or element by element.

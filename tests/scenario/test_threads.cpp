@@ -42,8 +42,8 @@ TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalState) {
 
 // The per-sphere arrays and the shear histories are padded to four doubles, and the step
 // does its arithmetic on whole rows, padding included (engine/vec.hpp): the padding is 0
-// at construction and 0 ± 0, 0 · x (x finite) keep it 0. A step that let anything else into
-// it (a force or a meniscus term with a non-zero fourth component, a non-finite factor)
+// at construction and 0 ± 0, 0 · x (x finite) keep it 0. A dry step that let anything else
+// into it (a contact or wall force with a non-zero fourth component, a non-finite factor)
 // would show here after 3,000 steps of compaction with walls, rebuilds and slip.
 TEST(Threads, PaddingOfTheSphereAndPairRowsStaysZero) {
   const Simulation s = run(2);

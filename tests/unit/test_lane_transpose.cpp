@@ -2,8 +2,8 @@
 // with the project's flags (AVX on the build machines) and, as pendular_lane_fallback_tests,
 // with AVX disabled, so that both versions are held to the same placements. Moves copy
 // doubles without arithmetic, so every value must arrive bit for bit, the padding as 0;
-// the values below are distinct and include -0.0, a subnormal and infinities, which an
-// accidental arithmetic move (x + 0, x * 1) would change or a mixed-up shuffle misplace.
+// the values below are distinct (a mixed-up shuffle misplaces one) and include -0.0, which
+// a move through an addition (x + 0) would turn into +0.0, a subnormal and infinities.
 #include "engine/lane_transpose.hpp"
 #include <cmath>
 #include <cstring>
@@ -41,14 +41,15 @@ double value(int row, int component) {
 } // namespace
 
 TEST(LANE_SUITE, RowsToColumnsPlacesEachComponentOfEachRow) {
-  // Six rows, read in the order 5, 0, 3, 2 through offsets, as the pair loop reads spheres.
+  // Six rows, four of them read in the order 3, 0, 2, 1 through offsets (as the pair loop
+  // reads spheres): rows 0-3 hold the -0.0, the subnormal and the infinities.
   alignas(32) double rows[6][4];
   for (int r = 0; r < 6; ++r) {
     for (int a = 0; a < 3; ++a) rows[r][a] = value(r, a);
     rows[r][3] = 0.0;
   }
-  const int order[4] = {5, 0, 3, 2};
-  const std::size_t at[4] = {20, 0, 12, 8};
+  const int order[4] = {3, 0, 2, 1};
+  const std::size_t at[4] = {12, 0, 8, 4};
   alignas(32) double x[4], y[4], z[4];
   lanes::rows_to_columns(rows[0], at, x, y, z);
   for (int q = 0; q < 4; ++q) {
@@ -80,8 +81,8 @@ TEST(LANE_SUITE, ColumnsToRowsWritesEachLaneToItsRowWithZeroPadding) {
   alignas(32) double block[4][4];
   lanes::columns_to_rows(x, y, z, block);
   for (int q = 0; q < 4; ++q)
-    EXPECT_TRUE(same_bits(block[q][0], x[q]) && same_bits(block[q][2], z[q]) &&
-                same_bits(block[q][3], 0.0));
+    EXPECT_TRUE(same_bits(block[q][0], x[q]) && same_bits(block[q][1], y[q]) &&
+                same_bits(block[q][2], z[q]) && same_bits(block[q][3], 0.0));
 }
 
 TEST(LANE_SUITE, RowSumsArePerComponentScalarSums) {

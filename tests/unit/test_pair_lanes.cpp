@@ -150,3 +150,70 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
   EXPECT_GT(touching - slipping, 20u);
   EXPECT_GT(forgotten, 10u);
 }
+
+// The wet lanes' meniscus term (PairLanes::add_capillary) and the rows the sums add
+// (form_rows) against the per-pair Vec3 statements the step used before the lanes carried
+// them: touching, F − f·n and |F| of that; not touching, −(f/d)·(x_j − x_i) and no torque.
+// Same operations in the same order, so every double must be equal; each row's padding 0.
+TEST(PairLanes, MeniscusTermAndRowsEqualThePairByPairStatementsToTheBit) {
+  const std::vector<Pair> pairs = random_pairs(2 * PairLanes::kLanes);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> meniscus(0.0, 2e-6); // N, about a bridge at 30 kPa
+  auto L = std::make_unique<PairLanes>();
+  std::size_t touching = 0, apart = 0;
+  for (std::size_t k0 = 0; k0 < pairs.size(); k0 += PairLanes::kLanes) {
+    const std::size_t count = PairLanes::kLanes;
+    for (std::size_t q = 0; q < count; ++q) {
+      const Pair& p = pairs[k0 + q];
+      const Vec3 d = p.xj - p.xi;
+      L->dx[q] = d.x(), L->dy[q] = d.y(), L->dz[q] = d.z();
+      L->radius_i[q] = p.ri, L->radius_j[q] = p.rj;
+      L->vix[q] = p.vi.x(), L->viy[q] = p.vi.y(), L->viz[q] = p.vi.z();
+      L->vjx[q] = p.vj.x(), L->vjy[q] = p.vj.y(), L->vjz[q] = p.vj.z();
+      L->wix[q] = p.wi.x(), L->wiy[q] = p.wi.y(), L->wiz[q] = p.wi.z();
+      L->wjx[q] = p.wj.x(), L->wjy[q] = p.wj.y(), L->wjz[q] = p.wj.z();
+      L->tx[q] = p.shear.x(), L->ty[q] = p.shear.y(), L->tz[q] = p.shear.z();
+      L->kn[q] = p.kn;
+      L->normal_force[q] = p.normal_force;
+    }
+    L->evaluate(count, kAlpha, kMu, kDt);
+    double fcap[PairLanes::kLanes];
+    for (std::size_t q = 0; q < count; ++q) L->meniscus_force[q] = fcap[q] = meniscus(rng);
+    // The contact results before the meniscus term, as the former code read them.
+    std::vector<Vec3> f(count), ti(count), tj(count);
+    for (std::size_t q = 0; q < count; ++q) {
+      f[q] = Vec3(L->fx[q], L->fy[q], L->fz[q]);
+      ti[q] = Vec3(L->torque_ix[q], L->torque_iy[q], L->torque_iz[q]);
+      tj[q] = Vec3(L->torque_jx[q], L->torque_jy[q], L->torque_jz[q]);
+    }
+    L->add_capillary(count);
+    L->form_rows(count);
+    for (std::size_t q = 0; q < count; ++q) {
+      SCOPED_TRACE("pair " + std::to_string(k0 + q));
+      double norm = std::numeric_limits<double>::quiet_NaN();
+      if (L->normal_force[q] > 0.0) { // the former touching branch
+        f[q] -= fcap[q] * Vec3(L->nx[q], L->ny[q], L->nz[q]);
+        norm = f[q].norm();
+        ++touching;
+      } else { // attractive along the centre line, no torque
+        f[q] = -(fcap[q] / L->distance[q]) * Vec3(L->dx[q], L->dy[q], L->dz[q]);
+        ti[q].setZero();
+        tj[q].setZero();
+        ++apart;
+      }
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_EQ(L->force_row[q][a], f[q][a]);
+        EXPECT_EQ(L->torque_i_row[q][a], ti[q][a]);
+        EXPECT_EQ(L->torque_j_row[q][a], tj[q][a]);
+      }
+      EXPECT_EQ(L->force_row[q][3], 0.0);
+      EXPECT_EQ(L->torque_i_row[q][3], 0.0);
+      EXPECT_EQ(L->torque_j_row[q][3], 0.0);
+      if (L->normal_force[q] > 0.0) {
+        EXPECT_EQ(L->force_norm[q], norm);
+      }
+    }
+  }
+  EXPECT_GT(touching, 40u);
+  EXPECT_GT(apart, 20u);
+}
