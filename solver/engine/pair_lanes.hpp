@@ -185,8 +185,9 @@ struct PairLanes {
     }
   }
 
-  /// force_row, torque_i_row, torque_j_row of lanes [0, count) (and up to the next multiple of
-  /// four, from whatever those columns hold).
+  /// force_row, torque_i_row, torque_j_row of lanes [0, count), four at a time: the lanes
+  /// up to the next multiple of four are formed too (the step evaluates them as repeats of
+  /// its last lane, and does not add them).
   void form_rows(std::size_t count) {
     for (std::size_t q = 0; q < count; q += 4) {
       lanes::columns_to_rows(fx + q, fy + q, fz + q, force_row + q);

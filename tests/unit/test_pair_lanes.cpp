@@ -94,6 +94,22 @@ std::vector<Pair> random_pairs(std::size_t count) {
   }
   return pairs;
 }
+// Pairs k0 .. k0 + count − 1 into lanes 0 .. count − 1, as the step's gather and moves do.
+void load_lanes(PairLanes& L, const std::vector<Pair>& pairs, std::size_t k0, std::size_t count) {
+  for (std::size_t q = 0; q < count; ++q) {
+    const Pair& p = pairs[k0 + q];
+    const Vec3 d = p.xj - p.xi;
+    L.dx[q] = d.x(), L.dy[q] = d.y(), L.dz[q] = d.z();
+    L.radius_i[q] = p.ri, L.radius_j[q] = p.rj;
+    L.vix[q] = p.vi.x(), L.viy[q] = p.vi.y(), L.viz[q] = p.vi.z();
+    L.vjx[q] = p.vj.x(), L.vjy[q] = p.vj.y(), L.vjz[q] = p.vj.z();
+    L.wix[q] = p.wi.x(), L.wiy[q] = p.wi.y(), L.wiz[q] = p.wi.z();
+    L.wjx[q] = p.wj.x(), L.wjy[q] = p.wj.y(), L.wjz[q] = p.wj.z();
+    L.tx[q] = p.shear.x(), L.ty[q] = p.shear.y(), L.tz[q] = p.shear.z();
+    L.kn[q] = p.kn;
+    L.normal_force[q] = p.normal_force;
+  }
+}
 } // namespace
 
 TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
@@ -102,19 +118,7 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
   auto L = std::make_unique<PairLanes>();
   for (std::size_t k0 = 0; k0 < pairs.size(); k0 += PairLanes::kLanes) {
     const std::size_t count = std::min(PairLanes::kLanes, pairs.size() - k0);
-    for (std::size_t q = 0; q < count; ++q) {
-      const Pair& p = pairs[k0 + q];
-      const Vec3 d = p.xj - p.xi;
-      L->dx[q] = d.x(), L->dy[q] = d.y(), L->dz[q] = d.z();
-      L->radius_i[q] = p.ri, L->radius_j[q] = p.rj;
-      L->vix[q] = p.vi.x(), L->viy[q] = p.vi.y(), L->viz[q] = p.vi.z();
-      L->vjx[q] = p.vj.x(), L->vjy[q] = p.vj.y(), L->vjz[q] = p.vj.z();
-      L->wix[q] = p.wi.x(), L->wiy[q] = p.wi.y(), L->wiz[q] = p.wi.z();
-      L->wjx[q] = p.wj.x(), L->wjy[q] = p.wj.y(), L->wjz[q] = p.wj.z();
-      L->tx[q] = p.shear.x(), L->ty[q] = p.shear.y(), L->tz[q] = p.shear.z();
-      L->kn[q] = p.kn;
-      L->normal_force[q] = p.normal_force;
-    }
+    load_lanes(*L, pairs, k0, count);
     L->evaluate(count, kAlpha, kMu, kDt);
     for (std::size_t q = 0; q < count; ++q) {
       const Pair& p = pairs[k0 + q];
@@ -163,19 +167,7 @@ TEST(PairLanes, MeniscusTermAndRowsEqualThePairByPairStatementsToTheBit) {
   std::size_t touching = 0, apart = 0;
   for (std::size_t k0 = 0; k0 < pairs.size(); k0 += PairLanes::kLanes) {
     const std::size_t count = PairLanes::kLanes;
-    for (std::size_t q = 0; q < count; ++q) {
-      const Pair& p = pairs[k0 + q];
-      const Vec3 d = p.xj - p.xi;
-      L->dx[q] = d.x(), L->dy[q] = d.y(), L->dz[q] = d.z();
-      L->radius_i[q] = p.ri, L->radius_j[q] = p.rj;
-      L->vix[q] = p.vi.x(), L->viy[q] = p.vi.y(), L->viz[q] = p.vi.z();
-      L->vjx[q] = p.vj.x(), L->vjy[q] = p.vj.y(), L->vjz[q] = p.vj.z();
-      L->wix[q] = p.wi.x(), L->wiy[q] = p.wi.y(), L->wiz[q] = p.wi.z();
-      L->wjx[q] = p.wj.x(), L->wjy[q] = p.wj.y(), L->wjz[q] = p.wj.z();
-      L->tx[q] = p.shear.x(), L->ty[q] = p.shear.y(), L->tz[q] = p.shear.z();
-      L->kn[q] = p.kn;
-      L->normal_force[q] = p.normal_force;
-    }
+    load_lanes(*L, pairs, k0, count);
     L->evaluate(count, kAlpha, kMu, kDt);
     double fcap[PairLanes::kLanes];
     for (std::size_t q = 0; q < count; ++q) L->meniscus_force[q] = fcap[q] = meniscus(rng);
