@@ -21,7 +21,11 @@
 namespace pendular {
 
 struct PairLanes {
-  static constexpr std::size_t kLanes = 64;
+  // 32 lanes: the chunk's columns and rows take 15.5 KB, half of a 32 KB first-level data
+  // cache, beside the spheres' and pairs' rows that stream through it. With 64 (31 KB), the
+  // columns were evicted between the loops that write and read them: callgrind's cache model
+  // counted 4.4 M write misses per 20 steps at 10,000 spheres against 1.2 M with 32.
+  static constexpr std::size_t kLanes = 32;
 
   // Gathered per pair (i = first, j = second).
   alignas(64) double centre_line[kLanes][4];             // x_j − x_i as padded rows, m

@@ -96,7 +96,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     // pair adds its result to it if it carries one.
     std::fill(cross_result + c.block_cross_offset[b], cross_result + c.block_cross_offset[b + 1],
               ContactStore::kNoForce);
-    PairLanes L; // on the thread's stack, 31 KB
+    PairLanes L; // on the thread's stack, 15.5 KB
     double block_slip = 0.0, block_force = 0.0;
     // A dry step looks at its contact candidates only (the pairs that can touch before the
     // next selection, ContactStore::select_candidates); a wet one at every pair of the list.
@@ -302,12 +302,17 @@ void Simulation::sum_walls_and_integrate() {
     // the branch predictor could not learn: six tests per sphere mispredicted); the second adds
     // their wall forces in sphere order, on plain doubles (a Vec3 indexed by axis lived on the
     // stack, and its stores and loads of different widths stalled).
+    // The same loop forms dt/m and dt/I of the block's spheres: quotients four at a time
+    // (the integration below, one sphere at a time, waited for two scalar ones per sphere).
     std::uint32_t at_wall[parallel::kBlock];
     alignas(64) std::uint8_t near_wall[parallel::kBlock];
+    alignas(64) double dt_over_mass[parallel::kBlock], dt_over_inertia[parallel::kBlock];
     const double* const X0 = position[begin].data();
     const std::size_t m = end - begin;
 #pragma omp simd
     for (std::size_t p = 0; p < m; ++p) {
+      dt_over_mass[p] = dt / mass[begin + p];
+      dt_over_inertia[p] = dt / inertia[begin + p];
       const double* const xp = X0 + 4 * p;
       const double rp = radius[begin + p];
       double closest = std::numeric_limits<double>::infinity(); // the overlaps tested below
@@ -353,7 +358,7 @@ void Simulation::sum_walls_and_integrate() {
     const LocalDamping damp(lambda);
     for (std::size_t p = begin; p < end; ++p) {
       using lanes::load_row, lanes::store_row;
-      const double dt_m = dt / mass[p], dt_i = dt / inertia[p];
+      const double dt_m = dt_over_mass[p - begin], dt_i = dt_over_inertia[p - begin];
       const lanes::Row f = load_row(force[p].data()), t = load_row(torque[p].data());
       const lanes::Row v = load_row(velocity[p].data()), w = load_row(spin[p].data());
       const lanes::Row fd = damp(f, v + 0.5 * dt_m * f);

@@ -160,7 +160,8 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
 // them: touching, F − f·n and |F| of that; not touching, −(f/d)·(x_j − x_i) and no torque.
 // Same operations in the same order, so every double must be equal; each row's padding 0.
 TEST(PairLanes, MeniscusTermAndRowsEqualThePairByPairStatementsToTheBit) {
-  const std::vector<Pair> pairs = random_pairs(2 * PairLanes::kLanes);
+  static_assert(128 % PairLanes::kLanes == 0, "whole chunks");
+  const std::vector<Pair> pairs = random_pairs(128);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> meniscus(0.0, 2e-6); // N, about a bridge at 30 kPa
   auto L = std::make_unique<PairLanes>();
