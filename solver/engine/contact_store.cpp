@@ -1,5 +1,6 @@
 #include "engine/contact_store.hpp"
 #include "engine/parallel.hpp"
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -36,8 +37,8 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
   normal_force = std::move(carried_normal);
   meniscus = std::move(carried_meniscus);
   meniscus_profile = std::move(carried_profile);
-  contact_force_sum = 0.0;  // no force evaluated on this list yet
-  normal_stiffness.clear(); // refilled by the next step
+  formed_contact_force_sum = 0.0; // no force evaluated on this list yet
+  normal_stiffness.clear();       // refilled by the next step
 
   const std::size_t blocks = (particle_count + parallel::kBlock - 1) / parallel::kBlock;
   block_pair_offset.assign(blocks + 1, std::uint32_t(m));
@@ -105,6 +106,16 @@ void ContactStore::refresh(NeighbourGrid& grid, const Particles& p, bool candida
     select_candidates(p, grid.candidate_gap());
     grid.candidates_selected(p);
   }
+}
+
+double ContactStore::contact_force_sum() const {
+  if (formed_contact_force_sum) return *formed_contact_force_sum;
+  // Dry: F = Fn·n + Ft with Ft in the contact plane (the step projects it there and adds
+  // increments in the plane), so |F| = sqrt(Fn² + |Ft|²) to round-off.
+  return parallel::sum(size(), 0.0, [&](std::size_t k) {
+    const double fn = normal_force[k];
+    return fn > 0.0 ? std::sqrt(fn * fn + friction[k].shear_force.squaredNorm()) : 0.0;
+  });
 }
 
 std::size_t ContactStore::touching_count() const {

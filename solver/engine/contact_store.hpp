@@ -16,6 +16,7 @@
 #include "physics/capillary_law.hpp"
 #include "physics/elastic_coulomb.hpp"
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace pendular {
@@ -46,8 +47,13 @@ struct ContactStore {
   /// current list and E (`stiffness_young`), cleared when the list changes.
   std::vector<double> normal_stiffness;
   double stiffness_young = 0.0;
-  /// Σ |force| over the touching pairs at the last force evaluation (N).
-  double contact_force_sum = 0.0;
+  /// Σ |force| over the touching pairs at the last force evaluation (N), for the
+  /// unbalanced-force ratio. A wet step forms it (`formed_contact_force_sum`: its meniscus
+  /// forces are not kept per pair); after a dry step it is found from the pairs' stored
+  /// normal and shear forces when asked for, since it is read every few hundred steps, not
+  /// every step. 0 before the first evaluation on this list.
+  double contact_force_sum() const;
+  std::optional<double> formed_contact_force_sum = 0.0;
 
   // Pairs of particle block b (particles [b·kBlock, (b+1)·kBlock), parallel::kBlock):
   // [block_pair_offset[b], block_pair_offset[b+1]), the pairs whose `first` is in the block.

@@ -63,7 +63,7 @@ struct PairLanes {
   alignas(64) double torque_ix[kLanes], torque_iy[kLanes], torque_iz[kLanes];
   alignas(64) double torque_jx[kLanes], torque_jy[kLanes], torque_jz[kLanes];
   alignas(64) double slip[kLanes];           // J, this step
-  alignas(64) double force_norm[kLanes];     // |contact force| of a touching lane, N
+  alignas(64) double force_norm[kLanes];     // wet: |contact force| of a touching lane, N
   alignas(64) double meniscus_force[kLanes]; // wet: attractive magnitude, N
   // The force on j and the two torques as padded rows (x y z 0), for the sums.
   alignas(64) double force_row[kLanes][4];
@@ -85,9 +85,12 @@ struct PairLanes {
     for (std::size_t q = 0; q < count; ++q) {
       const double dist2 = (dx[q] * dx[q] + dy[q] * dy[q]) + dz[q] * dz[q];
       const double dist = std::sqrt(dist2);
-      nx[q] = dx[q] / dist;
-      ny[q] = dy[q] / dist;
-      nz[q] = dz[q] / dist;
+      // One quotient for the three components: the square-root and division unit is what
+      // these loops wait for (four square roots and six quotients per lane before).
+      const double inverse = 1.0 / dist;
+      nx[q] = dx[q] * inverse;
+      ny[q] = dy[q] * inverse;
+      nz[q] = dz[q] * inverse;
       distance[q] = dist;
     }
     // Relative motion of the contact points: sliding velocity and spin about the normal.
@@ -161,23 +164,23 @@ struct PairLanes {
       torque_jx[q] = aj * cx;
       torque_jy[q] = aj * cy;
       torque_jz[q] = aj * cz;
-      force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
     }
   }
 
   /// Wet lanes: the meniscus force (set by the caller) added to the contact force
   /// of a touching lane along the normal (eq. CapillaryForce: the bridge at Un = 0 while in
   /// contact); on a lane that does not touch, the whole force: attractive, along the centre
-  /// line (j pulled towards i), no torque. |F| of a touching lane includes it.
+  /// line (j pulled towards i), no torque. Also |F| of the touching lanes, for the
+  /// unbalanced-force ratio (a dry step's follows from the pairs' stored forces instead,
+  /// ContactStore::contact_force_sum).
   void add_capillary(std::size_t count) {
 #pragma omp simd
     for (std::size_t q = 0; q < count; ++q) {
       const double f = meniscus_force[q];
       const bool touch = normal_force[q] > 0.0;
-      const double pull = -(f / distance[q]);
-      const double gx = touch ? fx[q] - f * nx[q] : pull * dx[q];
-      const double gy = touch ? fy[q] - f * ny[q] : pull * dy[q];
-      const double gz = touch ? fz[q] - f * nz[q] : pull * dz[q];
+      const double gx = touch ? fx[q] - f * nx[q] : -f * nx[q];
+      const double gy = touch ? fy[q] - f * ny[q] : -f * ny[q];
+      const double gz = touch ? fz[q] - f * nz[q] : -f * nz[q];
       fx[q] = gx, fy[q] = gy, fz[q] = gz;
       force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
       torque_ix[q] = touch ? torque_ix[q] : 0.0;

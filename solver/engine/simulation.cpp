@@ -54,8 +54,8 @@ void Simulation::step() {
 // Kn, shear history. Writes: normal force and shear history of the block's pairs; force and
 // torque of the block's particles: gravity, then every pair of the block in pair order,
 // added to both spheres when the second one lies in the block too, else written to the
-// pair's cross line (added in sum_walls_and_integrate); per-block slip dissipation and Σ|F|
-// over touching pairs, combined in block order.
+// pair's cross line (added in sum_walls_and_integrate); per-block slip dissipation and (wet)
+// Σ|F| over touching pairs, combined in block order.
 template <bool Wet> void Simulation::compute_pair_forces() {
   // The shear histories are moved as rows of the friction array (4 doubles per pair).
   static_assert(sizeof(physics::FrictionHistory) == sizeof(PaddedVec3));
@@ -200,7 +200,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         if (!(touching || (Wet && L.meniscus_force[q] > 0.0))) continue;
         if (touching) {
           block_slip += L.slip[q];
-          block_force += L.force_norm[q];
+          if constexpr (Wet) block_force += L.force_norm[q];
         }
         lanes::subtract_row(force[i].data(), L.force_row[q]);
         lanes::add_row(torque[i].data(), L.torque_i_row[q]);
@@ -219,11 +219,12 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     slip[b] = block_slip;
     force_sum[b] = block_force;
   });
-  c.contact_force_sum = 0.0;
+  double wet_force_sum = 0.0;
   for (std::size_t b = 0; b < blocks; ++b) {
     energy.slip_dissipation += slip[b];
-    c.contact_force_sum += force_sum[b];
+    wet_force_sum += force_sum[b];
   }
+  c.formed_contact_force_sum = Wet ? std::optional<double>(wet_force_sum) : std::nullopt;
 }
 
 namespace {
@@ -477,7 +478,7 @@ double Simulation::elastic_energy() const {
 }
 
 double Simulation::unbalanced_force_ratio() const {
-  const double contact_sum = contacts.contact_force_sum; // of the last force evaluation
+  const double contact_sum = contacts.contact_force_sum(); // of the last force evaluation
   const std::size_t touching = contacts.touching_count();
   if (touching == 0 || contact_sum == 0.0) return 1.0; // no contact network: not in equilibrium
   const double resultant_sum = parallel::sum(

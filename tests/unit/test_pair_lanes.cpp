@@ -24,7 +24,7 @@ struct Pair {
 
 struct Expected {
   Vec3 force, torque_i, torque_j, shear;
-  double normal_force, slip, force_norm;
+  double normal_force, slip;
   bool touching;
 };
 
@@ -39,7 +39,7 @@ Expected reference(const Pair& p) {
     return e;
   }
   const double dist = std::sqrt(d.squaredNorm());
-  const Vec3 n = d / dist;
+  const Vec3 n = d * (1.0 / dist);
   const double un = dist - reach;
   const double arm_i = p.ri + 0.5 * un, arm_j = p.rj + 0.5 * un;
   const Vec3 vrel = (p.vj - arm_j * p.wj.cross(n)) - (p.vi + arm_i * p.wi.cross(n));
@@ -66,7 +66,6 @@ Expected reference(const Pair& p) {
   e.torque_i = arm_i * torque_per_arm;
   e.torque_j = arm_j * torque_per_arm;
   e.normal_force = std::max(fn, std::numeric_limits<double>::min());
-  e.force_norm = e.force.norm();
   return e;
 }
 
@@ -145,7 +144,14 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
       EXPECT_EQ(L->torque_jy[q], e.torque_j.y());
       EXPECT_EQ(L->torque_jz[q], e.torque_j.z());
       EXPECT_EQ(L->slip[q], e.slip);
-      EXPECT_EQ(L->force_norm[q], e.force_norm);
+      // ContactStore::contact_force_sum finds a dry pair's |F| as sqrt(Fn² + |Ft|²): the
+      // shear force lies in the contact plane to round-off (a few ulp of n·Ft/|Ft|, whose
+      // share of |F|² is 2·Fn·(n·Ft)), so 1e-13 relative leaves a margin of about 100.
+      const double stored =
+          std::sqrt(L->normal_force[q] * L->normal_force[q] +
+                    (L->shear_x[q] * L->shear_x[q] + L->shear_y[q] * L->shear_y[q] +
+                     L->shear_z[q] * L->shear_z[q]));
+      EXPECT_NEAR(stored, e.force.norm(), 1e-13 * e.force.norm());
     }
   }
   // The sample exercises every branch of the law.
@@ -157,7 +163,7 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
 
 // The wet lanes' meniscus term (PairLanes::add_capillary) and the rows the sums add
 // (form_rows) against the per-pair Vec3 statements the step used before the lanes carried
-// them: touching, F − f·n and |F| of that; not touching, −(f/d)·(x_j − x_i) and no torque.
+// them: touching, F − f·n and |F| of that; not touching, −f·n and no torque.
 // Same operations in the same order, so every double must be equal; each row's padding 0.
 TEST(PairLanes, MeniscusTermAndRowsEqualThePairByPairStatementsToTheBit) {
   static_assert(128 % PairLanes::kLanes == 0, "whole chunks");
@@ -189,7 +195,7 @@ TEST(PairLanes, MeniscusTermAndRowsEqualThePairByPairStatementsToTheBit) {
         norm = f[q].norm();
         ++touching;
       } else { // attractive along the centre line, no torque
-        f[q] = -(fcap[q] / L->distance[q]) * Vec3(L->dx[q], L->dy[q], L->dz[q]);
+        f[q] = -fcap[q] * Vec3(L->nx[q], L->ny[q], L->nz[q]);
         ti[q].setZero();
         tj[q].setZero();
         ++apart;
