@@ -266,15 +266,19 @@ struct StepPartial {
 void Simulation::sum_walls_and_integrate() {
   const std::size_t n = particles.size();
   const std::size_t blocks = (n + parallel::kBlock - 1) / parallel::kBlock;
-  const double young = contact_law.young_modulus;
-  const double dt = timestep, lambda = engine.damping;
-  const bool gravity = !engine.gravity.isZero(0.0); // chosen once, outside the loop
+  const double young_modulus = contact_law.young_modulus;
+  const double step_dt = timestep, damping = engine.damping;
+  const bool with_gravity = !engine.gravity.isZero(0.0); // chosen once, outside the loop
   std::vector<WallPartial> wall_partial(blocks);
   std::vector<StepPartial> step_partial(blocks);
-  const Vec3 g = engine.gravity;
+  const Vec3 gravity_acceleration = engine.gravity;
   parallel::for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    // Pointers, walls and partials local to the thread (as in the pair loop): Eigen's
-    // stores may alias anything, so values read through the closure would be reloaded.
+    // Pointers, constants, walls and partials local to the thread (as in the pair loop):
+    // Eigen's stores may alias anything, so values read through the closure would be
+    // reloaded (dt and the gravity flag were, once per sphere).
+    const double young = young_modulus, dt = step_dt, lambda = damping;
+    const bool gravity = with_gravity;
+    const Vec3 g = gravity_acceleration;
     PaddedVec3* const force = particles.force.data();
     PaddedVec3* const torque = particles.torque.data();
     PaddedVec3* const velocity = particles.velocity.data();
