@@ -112,7 +112,8 @@ void load_lanes(PairLanes& L, const std::vector<Pair>& pairs, std::size_t k0, st
 } // namespace
 
 TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
-  const std::vector<Pair> pairs = random_pairs(5 * PairLanes::kLanes + 7); // a partial chunk too
+  static_assert(327 % PairLanes::kLanes != 0, "a partial chunk too");
+  const std::vector<Pair> pairs = random_pairs(327);
   std::size_t touching = 0, slipping = 0, forgotten = 0;
   auto L = std::make_unique<PairLanes>();
   for (std::size_t k0 = 0; k0 < pairs.size(); k0 += PairLanes::kLanes) {
