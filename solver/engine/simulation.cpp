@@ -360,6 +360,9 @@ void Simulation::sum_walls_and_integrate() {
     // computing 0s from 0s), without jumps; the tallies in sphere order.
     // 0 while every new component is finite; NaN (0·Inf, 0·NaN) once one is not.
     lanes::Row nonfinite = {};
+    // Damping work per component, summed over the block's spheres in order; the components
+    // are added at the end of the block (a tally only: no trajectory reads it).
+    lanes::Row damping_work = {};
     const LocalDamping damp(lambda);
     for (std::size_t p = begin; p < end; ++p) {
       using lanes::load_row, lanes::store_row;
@@ -376,16 +379,10 @@ void Simulation::sum_walls_and_integrate() {
       const lanes::Row x_new = load_row(position[p].data()) + dt * v_new;
       store_row(position[p].data(), x_new);
       nonfinite += 0.0 * x_new + 0.0 * v_new + 0.0 * w_new;
-      // ((f0 + f1) + f2) + ((t0 + t1) + t2), the scalar order, two lanes at once. The
-      // shuffles add the padding's +0 to f2 and t2, which turns a −0 into +0 only; that
-      // reaches the tally (which starts at +0) as the same bits.
-      const lanes::Row ft_even = __builtin_shufflevector(work_f, work_t, 0, 4, 2, 6);
-      const lanes::Row ft_odd = __builtin_shufflevector(work_f, work_t, 1, 5, 3, 7);
-      const lanes::Row partial = ft_even + ft_odd; // f0+f1, t0+t1, f2+0, t2+0
-      const lanes::Row sums = partial + __builtin_shufflevector(partial, partial, 2, 3, 2, 3);
-      sp.damping_work += 0.5 * dt * (sums[0] + sums[1]);
+      damping_work += work_f + work_t;
       if (gravity) sp.gravity_work += mass[p] * g.dot(velocity[p]) * dt;
     }
+    sp.damping_work = 0.5 * dt * ((damping_work[0] + damping_work[1]) + damping_work[2]);
     if (!(nonfinite[0] == 0.0 && nonfinite[1] == 0.0 && nonfinite[2] == 0.0))
       // the first sphere of the block with a non-finite component
       for (std::size_t p = begin; p < end && sp.first_bad == ~std::size_t(0); ++p)
