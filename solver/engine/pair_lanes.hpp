@@ -74,7 +74,7 @@ struct PairLanes {
   ///
   /// Five loops, cut after each square root and quotient that the next statements wait
   /// for: one loop holding the whole law was about 300 instructions per four lanes, more
-  /// than the processor's reorder window, so the latencies of its four square roots and
+  /// than the processor's reorder window, so the latencies of its square roots and
   /// quotients in a row added up, chunk after chunk. The cut loops pass values through
   /// columns (normal, distance, sliding velocity, trial and final shear) and recompute the
   /// few cheap ones (overlap, arms, touch test) with the same operations, so the bits do not

@@ -4,6 +4,7 @@
 // same order and no build contracts them into fused multiply-adds, so every result must be
 // equal to the bit. Random pairs cover contact and separation, fresh and carried shear,
 // sticking and Coulomb slip, and pairs that just separated (history to be forgotten).
+#include "engine/contact_store.hpp"
 #include "engine/pair_lanes.hpp"
 #include <cmath>
 #include <gtest/gtest.h>
@@ -116,6 +117,12 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
   const std::vector<Pair> pairs = random_pairs(327);
   std::size_t touching = 0, slipping = 0, forgotten = 0;
   auto L = std::make_unique<PairLanes>();
+  // The lanes' new normal and shear forces, as a dry step leaves them in the contact store.
+  ContactStore store;
+  store.first.assign(pairs.size(), 0);
+  store.normal_force.resize(pairs.size());
+  store.friction.resize(pairs.size());
+  double force_sum = 0.0; // Σ|F| over the touching pairs, from the reference forces
   for (std::size_t k0 = 0; k0 < pairs.size(); k0 += PairLanes::kLanes) {
     const std::size_t count = std::min(PairLanes::kLanes, pairs.size() - k0);
     load_lanes(*L, pairs, k0, count);
@@ -124,6 +131,8 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
       const Pair& p = pairs[k0 + q];
       const Expected e = reference(p);
       SCOPED_TRACE("pair " + std::to_string(k0 + q));
+      store.normal_force[k0 + q] = L->normal_force[q];
+      store.friction[k0 + q].shear_force = Vec3(L->shear_x[q], L->shear_y[q], L->shear_z[q]);
       EXPECT_EQ(L->shear_x[q], e.shear.x());
       EXPECT_EQ(L->shear_y[q], e.shear.y());
       EXPECT_EQ(L->shear_z[q], e.shear.z());
@@ -145,16 +154,15 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
       EXPECT_EQ(L->torque_jy[q], e.torque_j.y());
       EXPECT_EQ(L->torque_jz[q], e.torque_j.z());
       EXPECT_EQ(L->slip[q], e.slip);
-      // ContactStore::contact_force_sum finds a dry pair's |F| as sqrt(Fn² + |Ft|²): the
-      // shear force lies in the contact plane to round-off (a few ulp of n·Ft/|Ft|, whose
-      // share of |F|² is 2·Fn·(n·Ft)), so 1e-13 relative leaves a margin of about 100.
-      const double stored =
-          std::sqrt(L->normal_force[q] * L->normal_force[q] +
-                    (L->shear_x[q] * L->shear_x[q] + L->shear_y[q] * L->shear_y[q] +
-                     L->shear_z[q] * L->shear_z[q]));
-      EXPECT_NEAR(stored, e.force.norm(), 1e-13 * e.force.norm());
+      force_sum += e.force.norm();
     }
   }
+  // After a dry step the store finds Σ|F| from these forces, sqrt(Fn² + |Ft|²) per touching
+  // pair: the shear force lies in the contact plane to round-off (a few ulp of n·Ft/|Ft|,
+  // whose share of |F|² is 2·Fn·(n·Ft)), so 1e-13 relative leaves a margin of about 100. The
+  // pairs apart that keep a shear history must not count.
+  store.formed_contact_force_sum = std::nullopt;
+  EXPECT_NEAR(store.contact_force_sum(), force_sum, 1e-13 * force_sum);
   // The sample exercises every branch of the law.
   EXPECT_GT(touching, pairs.size() / 2);
   EXPECT_GT(slipping, 20u);
