@@ -10,6 +10,7 @@ add_executable(pendular_unit_tests
   unit/test_contact_law.cpp
   unit/test_pair_lanes.cpp
   unit/test_lane_transpose.cpp
+  unit/test_pair_gather.cpp
   unit/test_wall_limit.cpp
   unit/test_timestep.cpp
   unit/test_neighbour_grid.cpp
@@ -20,12 +21,12 @@ target_link_libraries(pendular_unit_tests PRIVATE pendular_solver GTest::gtest_m
 # processes on 2 cores; spinning OpenMP barriers must not compete with each other).
 set(PENDULAR_TEST_ENV OMP_NUM_THREADS=1)
 gtest_discover_tests(pendular_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT "${PENDULAR_TEST_ENV}")
-# The same moves built without AVX: the scalar fallback that a build for a machine
-# without AVX uses is held to the same placements.
-add_executable(pendular_lane_fallback_tests unit/test_lane_transpose.cpp)
+# The same moves and the lanes' choice built without AVX: the scalar fallback that a build
+# for a machine without AVX uses is held to the same placements.
+add_executable(pendular_lane_fallback_tests unit/test_lane_transpose.cpp unit/test_pair_gather.cpp)
 target_compile_options(pendular_lane_fallback_tests PRIVATE -mno-avx)
 target_include_directories(pendular_lane_fallback_tests PRIVATE ${CMAKE_SOURCE_DIR}/solver)
-target_link_libraries(pendular_lane_fallback_tests PRIVATE GTest::gtest_main)
+target_link_libraries(pendular_lane_fallback_tests PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX GTest::gtest_main)
 # (prefixed: a build without AVX registers the same test names in both executables)
 gtest_discover_tests(pendular_lane_fallback_tests TEST_PREFIX fallback. DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS unit ENVIRONMENT "${PENDULAR_TEST_ENV}")

@@ -12,21 +12,32 @@
 
 namespace pendular::lanes {
 
+#if defined(__AVX__)
+/// x, y, z = the first three components of the rows a, b, c, d (lane 0 from a).
+inline void transpose_rows(__m256d a, __m256d b, __m256d c, __m256d d, __m256d& x, __m256d& y,
+                           __m256d& z) {
+  const __m256d ab_even = _mm256_unpacklo_pd(a, b);   // a0 b0 a2 b2
+  const __m256d ab_odd = _mm256_unpackhi_pd(a, b);    // a1 b1 a3 b3
+  const __m256d cd_even = _mm256_unpacklo_pd(c, d);   // c0 d0 c2 d2
+  const __m256d cd_odd = _mm256_unpackhi_pd(c, d);    // c1 d1 c3 d3
+  x = _mm256_permute2f128_pd(ab_even, cd_even, 0x20); // a0 b0 c0 d0
+  y = _mm256_permute2f128_pd(ab_odd, cd_odd, 0x20);   // a1 b1 c1 d1
+  z = _mm256_permute2f128_pd(ab_even, cd_even, 0x31); // a2 b2 c2 d2
+}
+#endif
+
 /// x[0..3], y[0..3], z[0..3] = components of the rows base + at[0..3] (rows and columns
 /// 32-byte aligned).
 inline void rows_to_columns(const double* base, const std::size_t at[4], double* x, double* y,
                             double* z) {
   const double* const r[4] = {base + at[0], base + at[1], base + at[2], base + at[3]};
 #if defined(__AVX__)
-  const __m256d a = _mm256_load_pd(r[0]), b = _mm256_load_pd(r[1]);
-  const __m256d c = _mm256_load_pd(r[2]), d = _mm256_load_pd(r[3]);
-  const __m256d ab_even = _mm256_unpacklo_pd(a, b);                   // a0 b0 a2 b2
-  const __m256d ab_odd = _mm256_unpackhi_pd(a, b);                    // a1 b1 a3 b3
-  const __m256d cd_even = _mm256_unpacklo_pd(c, d);                   // c0 d0 c2 d2
-  const __m256d cd_odd = _mm256_unpackhi_pd(c, d);                    // c1 d1 c3 d3
-  _mm256_store_pd(x, _mm256_permute2f128_pd(ab_even, cd_even, 0x20)); // a0 b0 c0 d0
-  _mm256_store_pd(y, _mm256_permute2f128_pd(ab_odd, cd_odd, 0x20));   // a1 b1 c1 d1
-  _mm256_store_pd(z, _mm256_permute2f128_pd(ab_even, cd_even, 0x31)); // a2 b2 c2 d2
+  __m256d cx, cy, cz;
+  transpose_rows(_mm256_load_pd(r[0]), _mm256_load_pd(r[1]), _mm256_load_pd(r[2]),
+                 _mm256_load_pd(r[3]), cx, cy, cz);
+  _mm256_store_pd(x, cx);
+  _mm256_store_pd(y, cy);
+  _mm256_store_pd(z, cz);
 #else
   for (int q = 0; q < 4; ++q) x[q] = r[q][0], y[q] = r[q][1], z[q] = r[q][2];
 #endif

@@ -28,8 +28,7 @@ struct PairLanes {
   static constexpr std::size_t kLanes = 32;
 
   // Gathered per pair (i = first, j = second).
-  alignas(64) double centre_line[kLanes][4];             // x_j − x_i as padded rows, m
-  alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes]; // its columns
+  alignas(64) double dx[kLanes], dy[kLanes], dz[kLanes]; // x_j − x_i, m
   alignas(64) double radius_i[kLanes], radius_j[kLanes];
   alignas(64) double vix[kLanes], viy[kLanes], viz[kLanes]; // m/s
   alignas(64) double vjx[kLanes], vjy[kLanes], vjz[kLanes];
@@ -41,7 +40,9 @@ struct PairLanes {
   // new one, 0 when not touching, else at least the smallest positive double (a touching
   // pair reports a positive normal force even at zero overlap).
   alignas(64) double normal_force[kLanes];
-  std::uint32_t pair[kLanes]; // index in the contact store
+  std::uint32_t pair[kLanes];     // index in the contact store
+  std::uint32_t sphere_i[kLanes]; // its first sphere
+  std::uint32_t sphere_j[kLanes]; // its second sphere
   // Where the force and torque on the second sphere are added: its own sums (this is the
   // sphere's index), or the pair's line in ContactStore::cross_result (second sphere in a
   // later block; this is ContactStore::kCrossLine | the line).

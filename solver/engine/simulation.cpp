@@ -1,5 +1,6 @@
 #include "engine/simulation.hpp"
 #include "engine/lane_transpose.hpp"
+#include "engine/pair_gather.hpp"
 #include "engine/pair_lanes.hpp"
 #include "engine/parallel.hpp"
 #include "engine/timestep.hpp"
@@ -56,6 +57,16 @@ void Simulation::step() {
 // added to both spheres when the second one lies in the block too, else written to the
 // pair's cross line (added in sum_walls_and_integrate); per-block slip dissipation and (wet)
 // Σ|F| over touching pairs, combined in block order.
+namespace {
+/// take_b ? b : a, formed without a jump (GCC made the conditional expression a branch).
+inline double* select_without_jump(bool take_b, double* a, double* b) {
+  const std::uintptr_t m = std::uintptr_t(0) - std::uintptr_t(take_b);
+  return reinterpret_cast<double*>((reinterpret_cast<std::uintptr_t>(a) & ~m) |
+                                   (reinterpret_cast<std::uintptr_t>(b) & m));
+}
+constexpr std::uint32_t kCross = ContactStore::kCrossLine;
+} // namespace
+
 template <bool Wet> void Simulation::compute_pair_forces() {
   // The shear histories are moved as rows of the friction array (4 doubles per pair).
   static_assert(sizeof(physics::FrictionHistory) == sizeof(PaddedVec3));
@@ -88,46 +99,33 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     ContactStore::CrossResult* const cross_result = c.cross_result.data();
     std::uint8_t* const meniscus = c.meniscus.data();
     bridge::MeniscusProfile* const meniscus_profile = c.meniscus_profile.data();
+    // As rows (Eigen's fixed-size products and std::fill of a 64-byte struct were scalar
+    // moves, a double at a time).
+    const lanes::Row gravity_row = {gravity.x(), gravity.y(), gravity.z(), 0.0};
     for (std::size_t p = p_begin; p < p_end; ++p) {
-      force[p] = mass[p] * gravity;
-      torque[p].setZero();
+      lanes::store_row(force[p].data(), mass[p] * gravity_row);
+      lanes::store_row(torque[p].data(), lanes::Row{});
     }
     // Every cross line starts the step as "no force" (−0.0, which adds as nothing); the
     // pair adds its result to it if it carries one.
-    std::fill(cross_result + c.block_cross_offset[b], cross_result + c.block_cross_offset[b + 1],
-              ContactStore::kNoForce);
-    PairLanes L; // on the thread's stack, 15.5 KB
+    const lanes::Row no_force = {-0.0, -0.0, -0.0, -0.0};
+    for (std::size_t e = c.block_cross_offset[b]; e < c.block_cross_offset[b + 1]; ++e) {
+      lanes::store_row(cross_result[e].force_on_second.data(), no_force);
+      lanes::store_row(cross_result[e].torque_on_second.data(), no_force);
+    }
+    PairLanes L; // on the thread's stack, 15 KB
     double block_slip = 0.0, block_force = 0.0;
     // A dry step looks at its contact candidates only (the pairs that can touch before the
     // next selection, ContactStore::select_candidates); a wet one at every pair of the list.
+    const GatherInputs gather_inputs{
+        x,        rad,      first, second, normal_force, normal_stiffness, c.second_sum.data(),
+        meniscus, stretched};
     const std::uint32_t* const candidate = c.candidate.data();
-    const std::uint32_t* const second_sum = c.second_sum.data();
     std::size_t at = Wet ? c.block_pair_offset[b] : c.block_candidate_offset[b];
     const std::size_t end = Wet ? c.block_pair_offset[b + 1] : c.block_candidate_offset[b + 1];
     while (at < end) {
-      // Gather the next kLanes pairs that carry a force or must forget one: touching
-      // (Un = 0 touches, U_creation = 0), touching until this step (the lanes forget their
-      // shear), or (wet) held by a meniscus. Any other pair adds nothing to any sum, so
-      // leaving it out keeps the order of every sum. Every candidate's geometry goes into
-      // lane `count`, which only a kept pair keeps: a dense packing's one-in-six
-      // non-touching candidates would mispredict a branch.
-      std::size_t count = 0;
-      for (; at < end && count < PairLanes::kLanes; ++at) {
-        const std::size_t k = Wet ? at : candidate[at];
-        const std::uint32_t i = first[k], j = second[k];
-        const lanes::Row d = lanes::load_row(x[j].data()) - lanes::load_row(x[i].data());
-        const lanes::Row d2 = d * d;
-        const double reach = rad[i] + rad[j];
-        // normal_force is 0 or positive (a NaN position stops the run in this step).
-        bool keep = !((d2[0] + d2[1]) + d2[2] > reach * reach) | (normal_force[k] > 0.0);
-        if constexpr (Wet) keep = keep | (meniscus[k] != 0) | stretched;
-        const std::size_t q = count;
-        count += keep;
-        L.pair[q] = std::uint32_t(k);
-        lanes::store_row(L.centre_line[q], d);
-        L.radius_i[q] = rad[i], L.radius_j[q] = rad[j];
-        L.second_sum[q] = second_sum[k];
-      }
+      // The next pairs that carry a force or must forget one (engine/pair_gather.hpp).
+      const std::size_t count = gather_kept_pairs<Wet>(L, 0, gather_inputs, candidate, at, end);
       if (count == 0) continue;
       // Lanes past `count`, up to the next multiple of four, repeat the last kept lane: the
       // four-lane moves and the evaluation read and compute them (their results are never
@@ -135,32 +133,26 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       const std::size_t lanes_used = (count + 3) / 4 * 4;
       for (std::size_t q = count; q < lanes_used; ++q) {
         L.pair[q] = L.pair[count - 1];
-        std::copy_n(L.centre_line[count - 1], 4, L.centre_line[q]);
+        L.sphere_i[q] = L.sphere_i[count - 1], L.sphere_j[q] = L.sphere_j[count - 1];
+        L.kn[q] = L.kn[count - 1], L.normal_force[q] = L.normal_force[count - 1];
+        L.dx[q] = L.dx[count - 1], L.dy[q] = L.dy[count - 1], L.dz[q] = L.dz[count - 1];
         L.radius_i[q] = L.radius_i[count - 1], L.radius_j[q] = L.radius_j[count - 1];
       }
-      // The lanes' geometry, motion and history into columns, four lanes at a time.
+      // The lanes' motion and history into columns, four lanes at a time.
       for (std::size_t q = 0; q < lanes_used; q += 4) {
-        // Where the rows start, in doubles: the spheres', the pair's, the lane's own.
-        std::size_t offset_i[4], offset_j[4], offset_pair[4], offset_lane[4];
+        // Where the rows start, in doubles: the spheres', the pair's.
+        std::size_t offset_i[4], offset_j[4], offset_pair[4];
         for (int l = 0; l < 4; ++l) {
-          const std::size_t p = L.pair[q + l];
-          offset_i[l] = 4 * std::size_t(first[p]);
-          offset_j[l] = 4 * std::size_t(second[p]);
-          offset_pair[l] = 4 * p;
-          offset_lane[l] = 4 * (q + l);
+          offset_i[l] = 4 * std::size_t(L.sphere_i[q + l]);
+          offset_j[l] = 4 * std::size_t(L.sphere_j[q + l]);
+          offset_pair[l] = 4 * std::size_t(L.pair[q + l]);
         }
-        lanes::rows_to_columns(L.centre_line[0], offset_lane, L.dx + q, L.dy + q, L.dz + q);
         lanes::rows_to_columns(v->data(), offset_i, L.vix + q, L.viy + q, L.viz + q);
         lanes::rows_to_columns(v->data(), offset_j, L.vjx + q, L.vjy + q, L.vjz + q);
         lanes::rows_to_columns(w->data(), offset_i, L.wix + q, L.wiy + q, L.wiz + q);
         lanes::rows_to_columns(w->data(), offset_j, L.wjx + q, L.wjy + q, L.wjz + q);
         lanes::rows_to_columns(friction->shear_force.data(), offset_pair, L.tx + q, L.ty + q,
                                L.tz + q);
-      }
-      for (std::size_t q = 0; q < lanes_used; ++q) {
-        const std::size_t p = L.pair[q];
-        L.kn[q] = normal_stiffness[p];
-        L.normal_force[q] = normal_force[p];
       }
       L.evaluate(lanes_used, alpha, mu, dt);
       if constexpr (Wet) {
@@ -193,7 +185,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       // its pairs in memory order, after every pair that has it as second sphere.
       for (std::size_t q = 0; q < count; ++q) {
         const std::size_t p = L.pair[q];
-        const std::uint32_t i = first[p];
+        const std::uint32_t i = L.sphere_i[q];
         normal_force[p] = L.normal_force[q];
         const bool touching = L.normal_force[q] > 0.0;
         // A pair that just separated carries no force; a wet one may still hold a meniscus.
@@ -204,14 +196,17 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         }
         lanes::subtract_row(force[i].data(), L.force_row[q]);
         lanes::add_row(torque[i].data(), L.torque_i_row[q]);
+        // The second sphere's sums or the pair's cross line, chosen without a jump (one pair
+        // in seven is a cross pair, in no pattern a predictor learns).
         const std::uint32_t sum = L.second_sum[q];
-        double *force_j, *torque_j;
-        if (sum & ContactStore::kCrossLine) {
-          ContactStore::CrossResult& cross = cross_result[sum & ~ContactStore::kCrossLine];
-          force_j = cross.force_on_second.data(), torque_j = cross.torque_on_second.data();
-        } else {
-          force_j = force[sum].data(), torque_j = torque[sum].data();
-        }
+        const bool is_cross = (sum & kCross) != 0;
+        const std::uint32_t cross_mask = std::uint32_t(0) - std::uint32_t(is_cross);
+        // The index not taken is 0 (a sphere of the block, a line that exists when taken).
+        const std::size_t own = sum & ~cross_mask, line = sum & ~kCross & cross_mask;
+        double* const force_j = select_without_jump(is_cross, force[own].data(),
+                                                    cross_result[line].force_on_second.data());
+        double* const torque_j = select_without_jump(is_cross, torque[own].data(),
+                                                     cross_result[line].torque_on_second.data());
         lanes::add_row(force_j, L.force_row[q]);
         lanes::add_row(torque_j, L.torque_j_row[q]);
       }

@@ -1,0 +1,177 @@
+// The pair loop's choice of lanes (engine/pair_gather.hpp), built twice like the transposes:
+// with the project's flags (the four-candidate AVX2 version on the build machines) and, in
+// pendular_lane_fallback_tests, without AVX (one candidate at a time). Both must keep
+// exactly the pairs a direct test keeps — touching (!(|d|² > (Ri + Rj)²), contact at
+// Un = 0 included), touching at the last evaluation (normal force > 0) and, wet, holding a
+// meniscus or all of them while stretched menisci may form — in pair order, and place
+// every gathered value bit for bit (the centre line is one subtraction per component in
+// either version). Chunks are filled as the step fills them: until fewer than four lanes
+// are free or the block's entries are used up, so every chunk but a block's last holds
+// kLanes − 3 to kLanes pairs.
+#include "engine/pair_gather.hpp"
+#include <cstring>
+#include <gtest/gtest.h>
+#include <memory>
+#include <random>
+#include <vector>
+
+#if defined(__AVX2__)
+#define GATHER_SUITE PairGatherAvx2
+#else
+#define GATHER_SUITE PairGatherScalar
+#endif
+
+using namespace pendular;
+
+namespace {
+// ContactStore::kCrossLine: moved as any other bit pattern.
+constexpr std::uint32_t kCrossLine = std::uint32_t(1) << 31;
+
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+struct Scene {
+  std::vector<PaddedVec3> position;
+  std::vector<double> radius;
+  std::vector<std::uint32_t> first, second, second_sum;
+  std::vector<double> normal_force, normal_stiffness;
+  std::vector<std::uint8_t> meniscus;
+};
+
+// A random chain of spheres (radii 0.8-1.2), each placed from the last along a random
+// direction at overlap or apart; every pair within three places in the chain, so pairs
+// touch, are apart, or have a history of contact (normal force > 0) while apart.
+Scene make_scene(std::size_t spheres) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), u(-1.0, 1.0);
+  Scene s;
+  Vec3 x = Vec3::Zero();
+  for (std::size_t p = 0; p < spheres; ++p) {
+    const double r = 0.8 + 0.4 * unit(rng);
+    if (p > 0) {
+      const double reach = r + s.radius.back();
+      const Vec3 direction = Vec3(u(rng), u(rng), u(rng)).normalized();
+      x +=
+          direction * (reach * (unit(rng) < 0.5 ? 1.0 - 0.01 * unit(rng) : 1.0 + 0.01 * unit(rng)));
+    }
+    s.position.push_back(PaddedVec3(x));
+    s.radius.push_back(r);
+  }
+  for (std::size_t i = 0; i < spheres; ++i)
+    for (std::size_t j = i + 1; j < std::min(spheres, i + 4); ++j) {
+      s.first.push_back(std::uint32_t(i));
+      s.second.push_back(std::uint32_t(j));
+      s.second_sum.push_back(std::uint32_t(j) | (j % 5 == 0 ? kCrossLine : 0u));
+      s.normal_force.push_back(unit(rng) < 0.3 ? 1e-3 * unit(rng) + 1e-9 : 0.0);
+      s.normal_stiffness.push_back(1e5 + unit(rng));
+      s.meniscus.push_back(unit(rng) < 0.2);
+    }
+  return s;
+}
+
+GatherInputs inputs(const Scene& s, bool stretched) {
+  return {s.position.data(),   s.radius.data(),       s.first.data(),
+          s.second.data(),     s.normal_force.data(), s.normal_stiffness.data(),
+          s.second_sum.data(), s.meniscus.data(),     stretched};
+}
+
+bool kept(const Scene& s, std::size_t k, bool wet, bool stretched) {
+  const PaddedVec3 &xi = s.position[s.first[k]], &xj = s.position[s.second[k]];
+  const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+  const double reach = s.radius[s.first[k]] + s.radius[s.second[k]];
+  const bool touch = !((dx * dx + dy * dy) + dz * dz > reach * reach);
+  return touch || s.normal_force[k] > 0.0 || (wet && (s.meniscus[k] != 0 || stretched));
+}
+
+// Runs the gather over entries [begin, end) chunk by chunk, as the step does, and checks
+// every kept lane against the direct test; returns the number of pairs kept.
+template <bool Wet>
+std::size_t check_gather(const Scene& s, const std::vector<std::uint32_t>& candidate,
+                         std::size_t begin, std::size_t end, bool stretched) {
+  std::vector<std::size_t> expected;
+  for (std::size_t e = begin; e < end; ++e) {
+    const std::size_t k = Wet ? e : candidate[e];
+    if (kept(s, k, Wet, stretched)) expected.push_back(k);
+  }
+  const GatherInputs in = inputs(s, stretched);
+  auto L = std::make_unique<PairLanes>();
+  std::size_t at = begin, seen = 0;
+  while (at < end) {
+    const std::size_t count = gather_kept_pairs<Wet>(*L, 0, in, candidate.data(), at, end);
+    EXPECT_LE(count, PairLanes::kLanes);
+    if (at < end) {
+      EXPECT_GT(count + 4, PairLanes::kLanes) << "chunk closed with room for four";
+    }
+    for (std::size_t q = 0; q < count; ++q, ++seen) {
+      if (seen >= expected.size()) {
+        ADD_FAILURE() << "more lanes than kept pairs";
+        return seen;
+      }
+      const std::size_t k = expected[seen];
+      EXPECT_EQ(L->pair[q], k) << "lane " << q;
+      EXPECT_EQ(L->sphere_i[q], s.first[k]);
+      EXPECT_EQ(L->sphere_j[q], s.second[k]);
+      EXPECT_EQ(L->second_sum[q], s.second_sum[k]);
+      const PaddedVec3 &xi = s.position[s.first[k]], &xj = s.position[s.second[k]];
+      EXPECT_TRUE(same_bits(L->dx[q], xj[0] - xi[0]) && same_bits(L->dy[q], xj[1] - xi[1]) &&
+                  same_bits(L->dz[q], xj[2] - xi[2]))
+          << "pair " << k;
+      EXPECT_TRUE(same_bits(L->radius_i[q], s.radius[s.first[k]]) &&
+                  same_bits(L->radius_j[q], s.radius[s.second[k]]));
+      EXPECT_TRUE(same_bits(L->kn[q], s.normal_stiffness[k]) &&
+                  same_bits(L->normal_force[q], s.normal_force[k]));
+    }
+  }
+  EXPECT_EQ(seen, expected.size());
+  return seen;
+}
+} // namespace
+
+TEST(GATHER_SUITE, DryKeepsTouchingAndJustSeparatedCandidatesInOrder) {
+  const Scene s = make_scene(400);
+  // Candidates: two pairs in three, so their entries skip pairs as a selection does.
+  std::vector<std::uint32_t> candidate;
+  for (std::size_t k = 0; k < s.first.size(); ++k)
+    if (k % 3 != 2) candidate.push_back(std::uint32_t(k));
+  // Whole range, and ranges ending 1, 2, 3 entries past a multiple of four (the tail).
+  std::size_t kept_pairs = 0;
+  for (std::size_t tail = 0; tail < 4; ++tail)
+    kept_pairs = check_gather<false>(s, candidate, 5, 5 + 4 * 60 + tail, false);
+  const std::size_t all = check_gather<false>(s, candidate, 0, candidate.size(), false);
+  // Both kinds present and a sizeable share dropped, else the test would not discriminate.
+  EXPECT_GT(all, candidate.size() / 4);
+  EXPECT_LT(all, candidate.size() * 9 / 10);
+  EXPECT_GT(kept_pairs, 0u);
+}
+
+TEST(GATHER_SUITE, ContactAtZeroGapIsKept) {
+  // Three spheres exactly touching in a row (gap 0) and one well apart, no history.
+  Scene s;
+  for (double x : {0.0, 2.0, 4.0, 10.0})
+    s.position.push_back(PaddedVec3(x, 0.0, 0.0)), s.radius.push_back(1.0);
+  for (std::uint32_t i = 0; i < 4; ++i)
+    for (std::uint32_t j = i + 1; j < 4; ++j) {
+      s.first.push_back(i), s.second.push_back(j), s.second_sum.push_back(j);
+      s.normal_force.push_back(0.0), s.normal_stiffness.push_back(1.0), s.meniscus.push_back(0);
+    }
+  std::vector<std::uint32_t> candidate(s.first.size());
+  for (std::size_t k = 0; k < candidate.size(); ++k) candidate[k] = std::uint32_t(k);
+  auto L = std::make_unique<PairLanes>();
+  std::size_t at = 0;
+  const std::size_t count =
+      gather_kept_pairs<false>(*L, 0, inputs(s, false), candidate.data(), at, candidate.size());
+  // Pairs (0,1) and (1,2) touch at Un = 0: entries 0 and 3.
+  ASSERT_EQ(count, 2u);
+  EXPECT_EQ(L->pair[0], 0u);
+  EXPECT_EQ(L->pair[1], 3u);
+}
+
+TEST(GATHER_SUITE, WetKeepsPairsHoldingAMeniscusAndAllWhenStretchedMenisciMayForm) {
+  const Scene s = make_scene(300);
+  const std::vector<std::uint32_t> unused;
+  const std::size_t with_menisci = check_gather<true>(s, unused, 3, s.first.size(), false);
+  const std::size_t stretched = check_gather<true>(s, unused, 3, s.first.size(), true);
+  EXPECT_EQ(stretched, s.first.size() - 3);
+  EXPECT_LT(with_menisci, stretched);
+}
