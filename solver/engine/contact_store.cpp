@@ -10,7 +10,7 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
                                  std::vector<std::uint32_t>&& new_second,
                                  std::size_t particle_count) {
   const std::size_t m = new_first.size();
-  if (m >= kCrossLine || particle_count >= kCrossLine)
+  if (m >= kIndexLimit || particle_count >= kIndexLimit)
     throw std::length_error("contact store: " + std::to_string(m) + " pairs of " +
                             std::to_string(particle_count) +
                             " particles; both must be below 2^31 (the pair index format)");
@@ -57,24 +57,24 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
       if (second[p] / parallel::kBlock != b) line[p] = lines++;
   }
   block_cross_offset[blocks] = lines;
-  cross_result.assign(lines, kNoForce);
+  sum_rows = particle_count + lines;
   cross_offset.assign(particle_count + 1, 0);
   for (std::size_t p = 0; p < m; ++p)
     if (line[p] != ~std::uint32_t(0)) ++cross_offset[second[p] + 1];
   for (std::size_t i = 0; i < particle_count; ++i) cross_offset[i + 1] += cross_offset[i];
   second_sum.assign(second.begin(), second.end());
   for (std::size_t p = 0; p < m; ++p)
-    if (line[p] != ~std::uint32_t(0)) second_sum[p] = kCrossLine | line[p];
+    if (line[p] != ~std::uint32_t(0)) second_sum[p] = std::uint32_t(particle_count + line[p]);
   candidate.clear(); // selected by the next dry step
   candidates_selected = false;
   block_candidate_offset.assign(blocks + 1, 0);
-  cross_slot.assign(cross_offset[particle_count], 0);
+  cross_row.assign(cross_offset[particle_count], 0);
   cross_owner.assign(cross_offset[particle_count], 0);
   std::vector<std::uint32_t> fill(cross_offset.begin(), cross_offset.end() - 1);
   for (std::size_t p = 0; p < m; ++p)
     if (line[p] != ~std::uint32_t(0)) {
       cross_owner[fill[second[p]]] = second[p];
-      cross_slot[fill[second[p]]++] = line[p];
+      cross_row[fill[second[p]]++] = std::uint32_t(particle_count + line[p]);
     }
 }
 

@@ -8,8 +8,8 @@
 // of the thread count: the pair loop runs over fixed blocks of particles (the pairs whose
 // `first` lies in the block, contiguous since pairs are sorted) and adds each pair's force to
 // both spheres when both lie in the block (85% of the pairs of a Morton-ordered packing);
-// the other pairs are added to their `second` sphere afterwards from the per-particle
-// cross lists (CSR), in pair order.
+// the other pairs leave their second sphere's share in a row of their own, added to that
+// sphere afterwards from the per-particle cross lists (CSR), in pair order.
 #include "engine/neighbour_grid.hpp"
 #include "engine/particles.hpp"
 #include "engine/vec.hpp"
@@ -33,15 +33,6 @@ struct ContactStore {
   std::vector<bridge::MeniscusProfile> meniscus_profile;
   bool menisci_enabled = false;
 
-  /// What a cross-block pair adds to its second sphere, in one 64-byte cache line.
-  struct alignas(64) CrossResult {
-    PaddedVec3 force_on_second;  // N (on the first sphere: the opposite)
-    PaddedVec3 torque_on_second; // N·m
-  };
-  /// A pair without force: −0.0 is the identity of addition (−0 + x = x for every x, +0.0
-  /// included), so adding it to a sum changes no bit of it.
-  static inline const CrossResult kNoForce{Vec3::Constant(-0.0), Vec3::Constant(-0.0)};
-
   std::vector<double> normal_force; // N, elastic repulsive magnitude (0: not touching)
   /// Kn per pair (eq. E), a function of the radii and E: filled by the step for the
   /// current list and E (`stiffness_young`), cleared when the list changes.
@@ -58,20 +49,22 @@ struct ContactStore {
   // Pairs of particle block b (particles [b·kBlock, (b+1)·kBlock), parallel::kBlock):
   // [block_pair_offset[b], block_pair_offset[b+1]), the pairs whose `first` is in the block.
   std::vector<std::uint32_t> block_pair_offset;
-  // Cross-block pairs (`second` in a later block than `first`): one result line each, in
-  // pair order; block b's lines start at block_cross_offset[b]. Written by the pair loop of
-  // the last force evaluation.
+  // The step adds every pair's force and torque into rows of its sums (Simulation): rows
+  // [0, N) are the spheres', and each cross-block pair (`second` in a later block than
+  // `first`) has one more row, N + its line, lines numbered in pair order; block b's lines
+  // are [block_cross_offset[b], block_cross_offset[b+1]). sum_rows = N + lines.
   std::vector<std::uint32_t> block_cross_offset;
-  std::vector<CrossResult> cross_result;
+  std::size_t sum_rows = 0;
   // By their `second` particle p: entries [cross_offset[p], cross_offset[p+1]) of
-  // `cross_slot`, lines of cross_result in increasing pair order; cross_owner[e] = p.
+  // `cross_row`, the rows of its cross-block pairs in increasing pair order;
+  // cross_owner[e] = p.
   std::vector<std::uint32_t> cross_offset;
-  std::vector<std::uint32_t> cross_slot;
+  std::vector<std::uint32_t> cross_row;
   std::vector<std::uint32_t> cross_owner;
-  // Per pair, where its force and torque on the second sphere go: that sphere's own sums
-  // (second_sum is the sphere) or, for a cross-block pair, its line of cross_result
-  // (second_sum is kCrossLine | the line; replace_pairs refuses lists of 2^31 pairs or more).
-  static constexpr std::uint32_t kCrossLine = std::uint32_t(1) << 31;
+  // Per pair, the row that receives the force and torque on its second sphere: the sphere's
+  // own (second_sum = second) or, for a cross-block pair, its line's (N + line).
+  // replace_pairs refuses lists of 2^31 pairs or particles or more, so rows fit 32 bits.
+  static constexpr std::size_t kIndexLimit = std::size_t(1) << 31;
   std::vector<std::uint32_t> second_sum;
 
   // Contact candidates of a dry step, ascending: the pairs whose surfaces are closer than

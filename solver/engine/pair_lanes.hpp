@@ -43,9 +43,8 @@ struct PairLanes {
   std::uint32_t pair[kLanes];     // index in the contact store
   std::uint32_t sphere_i[kLanes]; // its first sphere
   std::uint32_t sphere_j[kLanes]; // its second sphere
-  // Where the force and torque on the second sphere are added: its own sums (this is the
-  // sphere's index), or the pair's line in ContactStore::cross_result (second sphere in a
-  // later block; this is ContactStore::kCrossLine | the line).
+  // The row of the step's sums that receives the force and torque on the second sphere
+  // (ContactStore::second_sum): the sphere's own, or the pair's cross row.
   std::uint32_t second_sum[kLanes];
 
   // Results per pair.

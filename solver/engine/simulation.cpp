@@ -33,6 +33,8 @@ void Simulation::step() {
     });
     c.stiffness_young = young;
   }
+  force_rows_.resize(contacts.sum_rows);
+  torque_rows_.resize(contacts.sum_rows);
   if (capillary) { // physics chosen once per step, outside the pair loop
     if (contacts.meniscus_profile.size() != contacts.size()) contacts.reset_meniscus_profiles();
     compute_pair_forces<true>();
@@ -52,21 +54,11 @@ void Simulation::step() {
 // Hot kernel, over fixed blocks of particles (the pairs whose first sphere lies in the
 // block), in chunks of PairLanes::kLanes pairs: gather, evaluate on SIMD lanes, then add in
 // pair order. Reads: positions, velocities, angular velocities, radii, masses, pair list,
-// Kn, shear history. Writes: normal force and shear history of the block's pairs; force and
-// torque of the block's particles: gravity, then every pair of the block in pair order,
-// added to both spheres when the second one lies in the block too, else written to the
-// pair's cross line (added in sum_walls_and_integrate); per-block slip dissipation and (wet)
-// Σ|F| over touching pairs, combined in block order.
-namespace {
-/// take_b ? b : a, formed without a jump (GCC made the conditional expression a branch).
-inline double* select_without_jump(bool take_b, double* a, double* b) {
-  const std::uintptr_t m = std::uintptr_t(0) - std::uintptr_t(take_b);
-  return reinterpret_cast<double*>((reinterpret_cast<std::uintptr_t>(a) & ~m) |
-                                   (reinterpret_cast<std::uintptr_t>(b) & m));
-}
-constexpr std::uint32_t kCross = ContactStore::kCrossLine;
-} // namespace
-
+// Kn, shear history. Writes: normal force and shear history of the block's pairs; the
+// block's rows of the sums (force_rows_, torque_rows_): gravity, then every pair of the
+// block in pair order, added to both spheres when the second one lies in the block too,
+// else to the pair's cross row (added to its sphere in sum_walls_and_integrate); per-block
+// slip dissipation and (wet) Σ|F| over touching pairs, combined in block order.
 template <bool Wet> void Simulation::compute_pair_forces() {
   // The shear histories are moved as rows of the friction array (4 doubles per pair).
   static_assert(sizeof(physics::FrictionHistory) == sizeof(PaddedVec3));
@@ -89,29 +81,27 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     const PaddedVec3* const w = particles.angular_velocity.data();
     const double* const rad = particles.radius.data();
     const double* const mass = particles.mass.data();
-    PaddedVec3* const force = particles.force.data();
-    PaddedVec3* const torque = particles.torque.data();
+    PaddedVec3* const force = force_rows_.data();
+    PaddedVec3* const torque = torque_rows_.data();
     const std::uint32_t* const first = c.first.data();
     const std::uint32_t* const second = c.second.data();
     physics::FrictionHistory* const friction = c.friction.data();
     double* const normal_force = c.normal_force.data();
     const double* const normal_stiffness = c.normal_stiffness.data();
-    ContactStore::CrossResult* const cross_result = c.cross_result.data();
     std::uint8_t* const meniscus = c.meniscus.data();
     bridge::MeniscusProfile* const meniscus_profile = c.meniscus_profile.data();
-    // As rows (Eigen's fixed-size products and std::fill of a 64-byte struct were scalar
-    // moves, a double at a time).
+    // As rows (Eigen's fixed-size products were scalar moves, a double at a time).
     const lanes::Row gravity_row = {gravity.x(), gravity.y(), gravity.z(), 0.0};
     for (std::size_t p = p_begin; p < p_end; ++p) {
       lanes::store_row(force[p].data(), mass[p] * gravity_row);
       lanes::store_row(torque[p].data(), lanes::Row{});
     }
-    // Every cross line starts the step as "no force" (−0.0, which adds as nothing); the
+    // Every cross row starts the step as "no force" (−0.0, which adds as nothing); the
     // pair adds its result to it if it carries one.
     const lanes::Row no_force = {-0.0, -0.0, -0.0, -0.0};
-    for (std::size_t e = c.block_cross_offset[b]; e < c.block_cross_offset[b + 1]; ++e) {
-      lanes::store_row(cross_result[e].force_on_second.data(), no_force);
-      lanes::store_row(cross_result[e].torque_on_second.data(), no_force);
+    for (std::size_t e = n + c.block_cross_offset[b]; e < n + c.block_cross_offset[b + 1]; ++e) {
+      lanes::store_row(force[e].data(), no_force);
+      lanes::store_row(torque[e].data(), no_force);
     }
     PairLanes L; // on the thread's stack, 15 KB
     double block_slip = 0.0, block_force = 0.0;
@@ -196,19 +186,10 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         }
         lanes::subtract_row(force[i].data(), L.force_row[q]);
         lanes::add_row(torque[i].data(), L.torque_i_row[q]);
-        // The second sphere's sums or the pair's cross line, chosen without a jump (one pair
-        // in seven is a cross pair, in no pattern a predictor learns).
-        const std::uint32_t sum = L.second_sum[q];
-        const bool is_cross = (sum & kCross) != 0;
-        const std::uint32_t cross_mask = std::uint32_t(0) - std::uint32_t(is_cross);
-        // The index not taken is 0 (a sphere of the block, a line that exists when taken).
-        const std::size_t own = sum & ~cross_mask, line = sum & ~kCross & cross_mask;
-        double* const force_j = select_without_jump(is_cross, force[own].data(),
-                                                    cross_result[line].force_on_second.data());
-        double* const torque_j = select_without_jump(is_cross, torque[own].data(),
-                                                     cross_result[line].torque_on_second.data());
-        lanes::add_row(force_j, L.force_row[q]);
-        lanes::add_row(torque_j, L.torque_j_row[q]);
+        // The second sphere's row or the pair's cross row.
+        const std::uint32_t j_row = L.second_sum[q];
+        lanes::add_row(force[j_row].data(), L.force_row[q]);
+        lanes::add_row(torque[j_row].data(), L.torque_j_row[q]);
       }
     }
     slip[b] = block_slip;
@@ -255,9 +236,10 @@ struct StepPartial {
 // Per particle block: the cross-block pairs (on their second sphere, in pair order), the
 // wall contacts, then the leapfrog step:
 //   v(t+dt/2) = v(t−dt/2) + dt·F_d/m, x(t+dt) = x(t) + dt·v(t+dt/2); same for spin.
-// Reads: per-pair result lines of cross pairs, cross lists, radii, mass, inertia, force and
-// torque of the pair loop. Writes: force, torque, velocity, angular velocity, position;
-// per-block wall and energy partials, combined serially in block order.
+// Reads: the sums' rows of the pair loop (the spheres' and the cross pairs'), cross lists,
+// radii, mass, inertia. Writes: the spheres' rows (cross pairs and walls added), the
+// resultant force and torque (particles.force, .torque), velocity, angular velocity,
+// position; per-block wall and energy partials, combined serially in block order.
 void Simulation::sum_walls_and_integrate() {
   const std::size_t n = particles.size();
   const std::size_t blocks = (n + parallel::kBlock - 1) / parallel::kBlock;
@@ -274,8 +256,10 @@ void Simulation::sum_walls_and_integrate() {
     const double young = young_modulus, dt = step_dt, lambda = damping;
     const bool gravity = with_gravity;
     const Vec3 g = gravity_acceleration;
-    PaddedVec3* const force = particles.force.data();
-    PaddedVec3* const torque = particles.torque.data();
+    PaddedVec3* const force = force_rows_.data();
+    PaddedVec3* const torque = torque_rows_.data();
+    PaddedVec3* const resultant = particles.force.data();
+    PaddedVec3* const resultant_torque = particles.torque.data();
     PaddedVec3* const velocity = particles.velocity.data();
     PaddedVec3* const spin = particles.angular_velocity.data();
     PaddedVec3* const position = particles.position.data();
@@ -283,19 +267,17 @@ void Simulation::sum_walls_and_integrate() {
     const double* const mass = particles.mass.data();
     const double* const inertia = particles.inertia.data();
     const std::uint32_t* const cross_offset = contacts.cross_offset.data();
-    const std::uint32_t* const cross_slot = contacts.cross_slot.data();
+    const std::uint32_t* const cross_row = contacts.cross_row.data();
     const std::uint32_t* const cross_owner = contacts.cross_owner.data();
-    const ContactStore::CrossResult* const cross = contacts.cross_result.data();
     const std::array<double, 3> lower = walls.lower, upper = walls.upper;
     WallPartial wp;
     StepPartial sp;
-    // One flat loop over the block's cross lines, sorted by sphere (no loop per sphere,
+    // One flat loop over the block's cross rows, sorted by sphere (no loop per sphere,
     // whose trip count of 0, 1, 2... would mispredict).
     for (std::uint32_t e = cross_offset[begin]; e < cross_offset[end]; ++e) {
-      const ContactStore::CrossResult& r = cross[cross_slot[e]];
       // −0.0 from a pair without force: adds nothing.
-      lanes::add_row(force[cross_owner[e]].data(), r.force_on_second.data());
-      lanes::add_row(torque[cross_owner[e]].data(), r.torque_on_second.data());
+      lanes::add_row(force[cross_owner[e]].data(), force[cross_row[e]].data());
+      lanes::add_row(torque[cross_owner[e]].data(), torque[cross_row[e]].data());
     }
     // Walls = infinite-radius limit of the normal law; frictionless, so no torque. A first
     // pass without jumps lists the spheres that touch a wall (a fifth of a dense sample, in runs
@@ -363,6 +345,8 @@ void Simulation::sum_walls_and_integrate() {
       using lanes::load_row, lanes::store_row;
       const double dt_m = dt_over_mass[p - begin], dt_i = dt_over_inertia[p - begin];
       const lanes::Row f = load_row(force[p].data()), t = load_row(torque[p].data());
+      store_row(resultant[p].data(), f); // the step's sums are complete
+      store_row(resultant_torque[p].data(), t);
       const lanes::Row v = load_row(velocity[p].data()), w = load_row(spin[p].data());
       const lanes::Row fd = damp(f, v + 0.5 * dt_m * f);
       const lanes::Row td = damp(t, w + 0.5 * dt_i * t);

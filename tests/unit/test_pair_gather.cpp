@@ -24,9 +24,6 @@
 using namespace pendular;
 
 namespace {
-// ContactStore::kCrossLine: moved as any other bit pattern.
-constexpr std::uint32_t kCrossLine = std::uint32_t(1) << 31;
-
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
@@ -62,7 +59,7 @@ Scene make_scene(std::size_t spheres) {
     for (std::size_t j = i + 1; j < std::min(spheres, i + 4); ++j) {
       s.first.push_back(std::uint32_t(i));
       s.second.push_back(std::uint32_t(j));
-      s.second_sum.push_back(std::uint32_t(j) | (j % 5 == 0 ? kCrossLine : 0u));
+      s.second_sum.push_back(std::uint32_t(j) + (j % 5 == 0 ? 100000u : 0u)); // own or cross row
       s.normal_force.push_back(unit(rng) < 0.3 ? 1e-3 * unit(rng) + 1e-9 : 0.0);
       s.normal_stiffness.push_back(1e5 + unit(rng));
       s.meniscus.push_back(unit(rng) < 0.2);
