@@ -47,6 +47,22 @@ struct PairLanes {
   // (ContactStore::second_sum): the sphere's own, or the pair's cross row.
   std::uint32_t second_sum[kLanes];
 
+  /// What the gather places in a lane (engine/pair_gather.hpp), to move it to another.
+  struct Gathered {
+    std::uint32_t pair, sphere_i, sphere_j, second_sum;
+    double dx, dy, dz, radius_i, radius_j, kn, normal_force;
+  };
+  Gathered gathered(std::size_t q) const {
+    return {pair[q], sphere_i[q], sphere_j[q], second_sum[q], dx[q],          dy[q],
+            dz[q],   radius_i[q], radius_j[q], kn[q],         normal_force[q]};
+  }
+  void set_gathered(std::size_t q, const Gathered& g) {
+    pair[q] = g.pair, sphere_i[q] = g.sphere_i, sphere_j[q] = g.sphere_j;
+    second_sum[q] = g.second_sum;
+    dx[q] = g.dx, dy[q] = g.dy, dz[q] = g.dz, radius_i[q] = g.radius_i, radius_j[q] = g.radius_j;
+    kn[q] = g.kn, normal_force[q] = g.normal_force;
+  }
+
   // Results per pair.
   // New shear force on j: zero for pairs that just separated, the history for other
   // non-touching pairs (already empty).

@@ -113,21 +113,24 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     const std::uint32_t* const candidate = c.candidate.data();
     std::size_t at = Wet ? c.block_pair_offset[b] : c.block_candidate_offset[b];
     const std::size_t end = Wet ? c.block_pair_offset[b + 1] : c.block_candidate_offset[b + 1];
+    std::size_t carried = 0; // kept lanes gathered for the next chunk, at its front
     while (at < end) {
-      // The next pairs that carry a force or must forget one (engine/pair_gather.hpp).
-      const std::size_t count = gather_kept_pairs<Wet>(L, 0, gather_inputs, candidate, at, end);
+      // The next pairs that carry a force or must forget one (engine/pair_gather.hpp). A
+      // chunk takes whole fours of them and carries the rest (at most three) into the next,
+      // except the block's last chunk, which takes all.
+      const std::size_t gathered =
+          gather_kept_pairs<Wet>(L, carried, gather_inputs, candidate, at, end);
+      const std::size_t count = at < end ? gathered / 4 * 4 : gathered;
+      carried = gathered - count;
       if (count == 0) continue;
       // Lanes past `count`, up to the next multiple of four, repeat the last kept lane: the
       // four-lane moves and the evaluation read and compute them (their results are never
-      // used), and the pair they name is of this block, which no other thread writes.
+      // used), and the pair they name is of this block, which no other thread writes. The
+      // carried lanes are set aside first.
       const std::size_t lanes_used = (count + 3) / 4 * 4;
-      for (std::size_t q = count; q < lanes_used; ++q) {
-        L.pair[q] = L.pair[count - 1];
-        L.sphere_i[q] = L.sphere_i[count - 1], L.sphere_j[q] = L.sphere_j[count - 1];
-        L.kn[q] = L.kn[count - 1], L.normal_force[q] = L.normal_force[count - 1];
-        L.dx[q] = L.dx[count - 1], L.dy[q] = L.dy[count - 1], L.dz[q] = L.dz[count - 1];
-        L.radius_i[q] = L.radius_i[count - 1], L.radius_j[q] = L.radius_j[count - 1];
-      }
+      PairLanes::Gathered kept_over[3];
+      for (std::size_t r = 0; r < carried; ++r) kept_over[r] = L.gathered(count + r);
+      for (std::size_t q = count; q < lanes_used; ++q) L.set_gathered(q, L.gathered(count - 1));
       // The lanes' motion and history into columns, four lanes at a time.
       for (std::size_t q = 0; q < lanes_used; q += 4) {
         // Where the rows start, in doubles: the spheres', the pair's.
@@ -191,6 +194,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
         lanes::add_row(force[j_row].data(), L.force_row[q]);
         lanes::add_row(torque[j_row].data(), L.torque_j_row[q]);
       }
+      for (std::size_t r = 0; r < carried; ++r) L.set_gathered(r, kept_over[r]);
     }
     slip[b] = block_slip;
     force_sum[b] = block_force;
