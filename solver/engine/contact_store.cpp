@@ -66,6 +66,7 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
   for (std::size_t p = 0; p < m; ++p)
     if (line[p] != ~std::uint32_t(0)) second_sum[p] = std::uint32_t(particle_count + line[p]);
   candidate.clear(); // selected by the next dry step
+  candidate_first.clear(), candidate_second.clear(), candidate_second_sum.clear();
   candidates_selected = false;
   block_candidate_offset.assign(blocks + 1, 0);
   cross_row.assign(cross_offset[particle_count], 0);
@@ -92,6 +93,15 @@ void ContactStore::select_candidates(const Particles& p, double gap) {
     }
   }
   block_candidate_offset[blocks] = std::uint32_t(candidate.size());
+  if (!candidate.empty()) candidate.insert(candidate.end(), kCandidatePadding, candidate.back());
+  candidate_first.resize(candidate.size());
+  candidate_second.resize(candidate.size());
+  candidate_second_sum.resize(candidate.size());
+  for (std::size_t e = 0; e < candidate.size(); ++e) {
+    candidate_first[e] = first[candidate[e]];
+    candidate_second[e] = second[candidate[e]];
+    candidate_second_sum[e] = second_sum[candidate[e]];
+  }
   candidates_selected = true;
 }
 

@@ -70,9 +70,14 @@ struct ContactStore {
   // Contact candidates of a dry step, ascending: the pairs whose surfaces are closer than
   // the gap given to select_candidates, and those touching at the last evaluation (they
   // must go through the law once more to forget their shear). Block b's candidates are
-  // [block_candidate_offset[b], block_candidate_offset[b+1]).
+  // [block_candidate_offset[b], block_candidate_offset[b+1]). With each candidate, its
+  // pair's first, second and second_sum, so that the step reads four candidates' with one
+  // load each. All four arrays end with kCandidatePadding repeats of the last candidate
+  // (the step reads candidates four at a time past a block's end).
   std::vector<std::uint32_t> candidate;
+  std::vector<std::uint32_t> candidate_first, candidate_second, candidate_second_sum;
   std::vector<std::uint32_t> block_candidate_offset;
+  static constexpr std::size_t kCandidatePadding = 3;
   /// False from replace_pairs until select_candidates: a store whose pairs were replaced
   /// (a new list, a loaded state) has no candidates yet, whatever the grid says.
   bool candidates_selected = false;

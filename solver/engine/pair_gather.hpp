@@ -25,8 +25,10 @@
 namespace pendular {
 
 /// What the choice reads: the spheres' positions and radii, the pairs' spheres, last
-/// normal force, normal stiffness and second-sphere sum (ContactStore::second_sum); wet,
-/// the meniscus slots and whether a stretched meniscus may form this step.
+/// normal force, normal stiffness and second-sphere sum (ContactStore::second_sum); dry,
+/// the candidates with their pairs' first, second and second_sum (ContactStore, padded
+/// past the last candidate); wet, the meniscus slots and whether a stretched meniscus may
+/// form this step.
 struct GatherInputs {
   const PaddedVec3* position;
   const double* radius;
@@ -35,6 +37,10 @@ struct GatherInputs {
   const double* normal_force;
   const double* normal_stiffness;
   const std::uint32_t* second_sum;
+  const std::uint32_t* candidate = nullptr;
+  const std::uint32_t* candidate_first = nullptr;
+  const std::uint32_t* candidate_second = nullptr;
+  const std::uint32_t* candidate_second_sum = nullptr;
   const std::uint8_t* meniscus = nullptr;
   bool stretched = false;
 };
@@ -80,28 +86,48 @@ inline void store_packed(std::uint32_t* to, __m128i v, __m128i order) {
 /// more or the entries are used up; advances `at` and returns the new count (at most
 /// PairLanes::kLanes). Writes pair, sphere_i, sphere_j, dx, dy, dz, radius_i, radius_j, kn,
 /// normal_force and second_sum of the kept lanes; lanes past the returned count may hold
-/// other pairs of the block.
+/// other pairs (of this block, the next, or the candidates' padding).
 template <bool Wet>
-[[gnu::always_inline]] inline std::size_t
-gather_kept_pairs(PairLanes& L, std::size_t count, const GatherInputs& in,
-                  const std::uint32_t* candidate, std::size_t& at, std::size_t end) {
+[[gnu::always_inline]] inline std::size_t gather_kept_pairs(PairLanes& L, std::size_t count,
+                                                            const GatherInputs& in, std::size_t& at,
+                                                            std::size_t end) {
   const auto pair_of = [&](std::size_t e) -> std::uint32_t {
-    return Wet ? std::uint32_t(e) : candidate[e];
+    return Wet ? std::uint32_t(e) : in.candidate[e];
   };
 #if defined(__AVX2__)
   namespace gd = gather_detail;
   const double* const x = in.position->data();
   for (; at < end && count + 4 <= PairLanes::kLanes; at += 4) {
-    // Past the block's last entry the lanes repeat it (and are not kept).
-    const std::size_t last = end - 1;
     std::uint32_t k[4], i[4], j[4];
+    __m128i k_word, i_word, j_word, sum_word;
+    if constexpr (Wet) {
+      // Past the block's last pair the lanes repeat it (and are not kept).
+      const std::size_t last = end - 1;
+      for (int l = 0; l < 4; ++l) {
+        k[l] = pair_of(std::min(at + l, last));
+        i[l] = in.first[k[l]], j[l] = in.second[k[l]];
+      }
+      k_word = _mm_setr_epi32(int(k[0]), int(k[1]), int(k[2]), int(k[3]));
+      i_word = _mm_setr_epi32(int(i[0]), int(i[1]), int(i[2]), int(i[3]));
+      j_word = _mm_setr_epi32(int(j[0]), int(j[1]), int(j[2]), int(j[3]));
+      sum_word = _mm_setr_epi32(int(in.second_sum[k[0]]), int(in.second_sum[k[1]]),
+                                int(in.second_sum[k[2]]), int(in.second_sum[k[3]]));
+    } else {
+      // Four candidates and their pairs' indices with one load each (past the block's last
+      // candidate: the next block's, or the padding; not kept).
+      const auto words = [&](const std::uint32_t* from) {
+        return _mm_loadu_si128(reinterpret_cast<const __m128i*>(from + at));
+      };
+      k_word = words(in.candidate), i_word = words(in.candidate_first);
+      j_word = words(in.candidate_second), sum_word = words(in.candidate_second_sum);
+      for (int l = 0; l < 4; ++l)
+        k[l] = in.candidate[at + l], i[l] = in.candidate_first[at + l],
+        j[l] = in.candidate_second[at + l];
+    }
     __m256d d[4];
-    for (int l = 0; l < 4; ++l) {
-      k[l] = pair_of(std::min(at + l, last));
-      i[l] = in.first[k[l]], j[l] = in.second[k[l]];
+    for (int l = 0; l < 4; ++l)
       d[l] = _mm256_sub_pd(_mm256_load_pd(x + 4 * std::size_t(j[l])),
                            _mm256_load_pd(x + 4 * std::size_t(i[l])));
-    }
     __m256d dx, dy, dz;
     lanes::transpose_rows(d[0], d[1], d[2], d[3], dx, dy, dz);
     const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
@@ -137,16 +163,10 @@ gather_kept_pairs(PairLanes& L, std::size_t count, const GatherInputs& in,
                      _mm256_setr_pd(in.normal_stiffness[k[0]], in.normal_stiffness[k[1]],
                                     in.normal_stiffness[k[2]], in.normal_stiffness[k[3]]),
                      order);
-    gd::store_packed(L.pair + count, _mm_setr_epi32(int(k[0]), int(k[1]), int(k[2]), int(k[3])),
-                     word_order);
-    gd::store_packed(L.sphere_i + count, _mm_setr_epi32(int(i[0]), int(i[1]), int(i[2]), int(i[3])),
-                     word_order);
-    gd::store_packed(L.sphere_j + count, _mm_setr_epi32(int(j[0]), int(j[1]), int(j[2]), int(j[3])),
-                     word_order);
-    gd::store_packed(L.second_sum + count,
-                     _mm_setr_epi32(int(in.second_sum[k[0]]), int(in.second_sum[k[1]]),
-                                    int(in.second_sum[k[2]]), int(in.second_sum[k[3]])),
-                     word_order);
+    gd::store_packed(L.pair + count, k_word, word_order);
+    gd::store_packed(L.sphere_i + count, i_word, word_order);
+    gd::store_packed(L.sphere_j + count, j_word, word_order);
+    gd::store_packed(L.second_sum + count, sum_word, word_order);
     count += std::size_t(__builtin_popcount(mask));
   }
   return count;

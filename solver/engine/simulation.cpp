@@ -107,10 +107,14 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     double block_slip = 0.0, block_force = 0.0;
     // A dry step looks at its contact candidates only (the pairs that can touch before the
     // next selection, ContactStore::select_candidates); a wet one at every pair of the list.
-    const GatherInputs gather_inputs{
-        x,        rad,      first, second, normal_force, normal_stiffness, c.second_sum.data(),
-        meniscus, stretched};
-    const std::uint32_t* const candidate = c.candidate.data();
+    GatherInputs gather_inputs{
+        x, rad, first, second, normal_force, normal_stiffness, c.second_sum.data()};
+    gather_inputs.candidate = c.candidate.data();
+    gather_inputs.candidate_first = c.candidate_first.data();
+    gather_inputs.candidate_second = c.candidate_second.data();
+    gather_inputs.candidate_second_sum = c.candidate_second_sum.data();
+    gather_inputs.meniscus = meniscus;
+    gather_inputs.stretched = stretched;
     std::size_t at = Wet ? c.block_pair_offset[b] : c.block_candidate_offset[b];
     const std::size_t end = Wet ? c.block_pair_offset[b + 1] : c.block_candidate_offset[b + 1];
     std::size_t carried = 0; // kept lanes gathered for the next chunk, at its front
@@ -118,8 +122,7 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       // The next pairs that carry a force or must forget one (engine/pair_gather.hpp). A
       // chunk takes whole fours of them and carries the rest (at most three) into the next,
       // except the block's last chunk, which takes all.
-      const std::size_t gathered =
-          gather_kept_pairs<Wet>(L, carried, gather_inputs, candidate, at, end);
+      const std::size_t gathered = gather_kept_pairs<Wet>(L, carried, gather_inputs, at, end);
       const std::size_t count = at < end ? gathered / 4 * 4 : gathered;
       carried = gathered - count;
       if (count == 0) continue;

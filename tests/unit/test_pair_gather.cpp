@@ -8,6 +8,7 @@
 // either version). Chunks are filled as the step fills them: until fewer than four lanes
 // are free or the block's entries are used up, so every chunk but a block's last holds
 // kLanes − 3 to kLanes pairs.
+#include "engine/contact_store.hpp"
 #include "engine/pair_gather.hpp"
 #include <cstring>
 #include <gtest/gtest.h>
@@ -67,10 +68,32 @@ Scene make_scene(std::size_t spheres) {
   return s;
 }
 
-GatherInputs inputs(const Scene& s, bool stretched) {
-  return {s.position.data(),   s.radius.data(),       s.first.data(),
-          s.second.data(),     s.normal_force.data(), s.normal_stiffness.data(),
-          s.second_sum.data(), s.meniscus.data(),     stretched};
+// Candidates as ContactStore::select_candidates leaves them: with their pairs' first, second
+// and second_sum, and padded with repeats of the last one.
+struct Candidates {
+  std::vector<std::uint32_t> pair, first, second, second_sum;
+  Candidates(const Scene& s, std::vector<std::uint32_t> chosen) : pair(std::move(chosen)) {
+    const std::size_t count = pair.size();
+    pair.insert(pair.end(), ContactStore::kCandidatePadding, pair.back());
+    for (std::uint32_t k : pair)
+      first.push_back(s.first[k]), second.push_back(s.second[k]),
+          second_sum.push_back(s.second_sum[k]);
+    size = count;
+  }
+  std::size_t size = 0; // without the padding
+};
+
+GatherInputs inputs(const Scene& s, bool stretched, const Candidates* c = nullptr) {
+  GatherInputs in{s.position.data(),  s.radius.data(),       s.first.data(),
+                  s.second.data(),    s.normal_force.data(), s.normal_stiffness.data(),
+                  s.second_sum.data()};
+  if (c) {
+    in.candidate = c->pair.data(), in.candidate_first = c->first.data();
+    in.candidate_second = c->second.data(), in.candidate_second_sum = c->second_sum.data();
+  }
+  in.meniscus = s.meniscus.data();
+  in.stretched = stretched;
+  return in;
 }
 
 bool kept(const Scene& s, std::size_t k, bool wet, bool stretched) {
@@ -84,18 +107,18 @@ bool kept(const Scene& s, std::size_t k, bool wet, bool stretched) {
 // Runs the gather over entries [begin, end) chunk by chunk, as the step does, and checks
 // every kept lane against the direct test; returns the number of pairs kept.
 template <bool Wet>
-std::size_t check_gather(const Scene& s, const std::vector<std::uint32_t>& candidate,
-                         std::size_t begin, std::size_t end, bool stretched) {
+std::size_t check_gather(const Scene& s, const Candidates* candidates, std::size_t begin,
+                         std::size_t end, bool stretched) {
   std::vector<std::size_t> expected;
   for (std::size_t e = begin; e < end; ++e) {
-    const std::size_t k = Wet ? e : candidate[e];
+    const std::size_t k = Wet ? e : candidates->pair[e];
     if (kept(s, k, Wet, stretched)) expected.push_back(k);
   }
-  const GatherInputs in = inputs(s, stretched);
+  const GatherInputs in = inputs(s, stretched, candidates);
   auto L = std::make_unique<PairLanes>();
   std::size_t at = begin, seen = 0;
   while (at < end) {
-    const std::size_t count = gather_kept_pairs<Wet>(*L, 0, in, candidate.data(), at, end);
+    const std::size_t count = gather_kept_pairs<Wet>(*L, 0, in, at, end);
     EXPECT_LE(count, PairLanes::kLanes);
     if (at < end) {
       EXPECT_GT(count + 4, PairLanes::kLanes) << "chunk closed with room for four";
@@ -128,17 +151,19 @@ std::size_t check_gather(const Scene& s, const std::vector<std::uint32_t>& candi
 TEST(GATHER_SUITE, DryKeepsTouchingAndJustSeparatedCandidatesInOrder) {
   const Scene s = make_scene(400);
   // Candidates: two pairs in three, so their entries skip pairs as a selection does.
-  std::vector<std::uint32_t> candidate;
+  std::vector<std::uint32_t> chosen;
   for (std::size_t k = 0; k < s.first.size(); ++k)
-    if (k % 3 != 2) candidate.push_back(std::uint32_t(k));
-  // Whole range, and ranges ending 1, 2, 3 entries past a multiple of four (the tail).
+    if (k % 3 != 2) chosen.push_back(std::uint32_t(k));
+  const Candidates candidates(s, chosen);
+  // Ranges ending 0-3 entries past a multiple of four inside the list (the next entries are
+  // read and must not be kept), and the whole list (its padding is read).
   std::size_t kept_pairs = 0;
   for (std::size_t tail = 0; tail < 4; ++tail)
-    kept_pairs = check_gather<false>(s, candidate, 5, 5 + 4 * 60 + tail, false);
-  const std::size_t all = check_gather<false>(s, candidate, 0, candidate.size(), false);
+    kept_pairs = check_gather<false>(s, &candidates, 5, 5 + 4 * 60 + tail, false);
+  const std::size_t all = check_gather<false>(s, &candidates, 0, candidates.size, false);
   // Both kinds present and a sizeable share dropped, else the test would not discriminate.
-  EXPECT_GT(all, candidate.size() / 4);
-  EXPECT_LT(all, candidate.size() * 9 / 10);
+  EXPECT_GT(all, candidates.size / 4);
+  EXPECT_LT(all, candidates.size * 9 / 10);
   EXPECT_GT(kept_pairs, 0u);
 }
 
@@ -152,12 +177,13 @@ TEST(GATHER_SUITE, ContactAtZeroGapIsKept) {
       s.first.push_back(i), s.second.push_back(j), s.second_sum.push_back(j);
       s.normal_force.push_back(0.0), s.normal_stiffness.push_back(1.0), s.meniscus.push_back(0);
     }
-  std::vector<std::uint32_t> candidate(s.first.size());
-  for (std::size_t k = 0; k < candidate.size(); ++k) candidate[k] = std::uint32_t(k);
+  std::vector<std::uint32_t> every(s.first.size());
+  for (std::size_t k = 0; k < every.size(); ++k) every[k] = std::uint32_t(k);
+  const Candidates candidates(s, every);
   auto L = std::make_unique<PairLanes>();
   std::size_t at = 0;
   const std::size_t count =
-      gather_kept_pairs<false>(*L, 0, inputs(s, false), candidate.data(), at, candidate.size());
+      gather_kept_pairs<false>(*L, 0, inputs(s, false, &candidates), at, candidates.size);
   // Pairs (0,1) and (1,2) touch at Un = 0: entries 0 and 3.
   ASSERT_EQ(count, 2u);
   EXPECT_EQ(L->pair[0], 0u);
@@ -166,9 +192,8 @@ TEST(GATHER_SUITE, ContactAtZeroGapIsKept) {
 
 TEST(GATHER_SUITE, WetKeepsPairsHoldingAMeniscusAndAllWhenStretchedMenisciMayForm) {
   const Scene s = make_scene(300);
-  const std::vector<std::uint32_t> unused;
-  const std::size_t with_menisci = check_gather<true>(s, unused, 3, s.first.size(), false);
-  const std::size_t stretched = check_gather<true>(s, unused, 3, s.first.size(), true);
+  const std::size_t with_menisci = check_gather<true>(s, nullptr, 3, s.first.size(), false);
+  const std::size_t stretched = check_gather<true>(s, nullptr, 3, s.first.size(), true);
   EXPECT_EQ(stretched, s.first.size() - 3);
   EXPECT_LT(with_menisci, stretched);
 }
