@@ -74,16 +74,17 @@ struct PairLanes {
   alignas(64) double slide_x[kLanes], slide_y[kLanes], slide_z[kLanes];
   alignas(64) double spin[kLanes];
   alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes]; // contact force on j, N
-  // Torques of the shear force, arm · (−(n × Ft)), the arm from each centre to the contact
-  // point in the middle of the overlap, N·m.
-  alignas(64) double torque_ix[kLanes], torque_iy[kLanes], torque_iz[kLanes];
-  alignas(64) double torque_jx[kLanes], torque_jy[kLanes], torque_jz[kLanes];
+  // The torques of the shear force are arm · (−(n × Ft)) on each sphere, the arm from its
+  // centre to the contact point in the middle of the overlap (m); −(n × Ft) in N, the sums
+  // multiply it by each arm (the same product per component as forming both torques here).
+  alignas(64) double arm_i[kLanes], arm_j[kLanes];
+  alignas(64) double torque_per_arm_x[kLanes], torque_per_arm_y[kLanes], torque_per_arm_z[kLanes];
   alignas(64) double slip[kLanes];           // J, this step
   alignas(64) double force_norm[kLanes];     // wet: |contact force| of a touching lane, N
   alignas(64) double meniscus_force[kLanes]; // wet: attractive magnitude, N
-  // The force on j and the two torques as padded rows (x y z 0), for the sums.
+  // The force on j and the torque per arm as padded rows (x y z 0), for the sums.
   alignas(64) double force_row[kLanes][4];
-  alignas(64) double torque_i_row[kLanes][4], torque_j_row[kLanes][4];
+  alignas(64) double torque_per_arm_row[kLanes][4];
 
   /// Contact kinematics and the elastic-Coulomb law (eqs. Kn, Kt, E) on lanes [0, count).
   /// Reads the gathered columns; writes the results and normal_force.
@@ -173,13 +174,11 @@ struct PairLanes {
       fx[q] = gx;
       fy[q] = gy;
       fz[q] = gz;
-      const double cx = -(uy * sz - uz * sy), cy = -(uz * sx - ux * sz), cz = -(ux * sy - uy * sx);
-      torque_ix[q] = ai * cx;
-      torque_iy[q] = ai * cy;
-      torque_iz[q] = ai * cz;
-      torque_jx[q] = aj * cx;
-      torque_jy[q] = aj * cy;
-      torque_jz[q] = aj * cz;
+      arm_i[q] = ai;
+      arm_j[q] = aj;
+      torque_per_arm_x[q] = -(uy * sz - uz * sy);
+      torque_per_arm_y[q] = -(uz * sx - ux * sz);
+      torque_per_arm_z[q] = -(ux * sy - uy * sx);
     }
   }
 
@@ -199,23 +198,21 @@ struct PairLanes {
       const double gz = touch ? fz[q] - f * nz[q] : -f * nz[q];
       fx[q] = gx, fy[q] = gy, fz[q] = gz;
       force_norm[q] = std::sqrt((gx * gx + gy * gy) + gz * gz);
-      torque_ix[q] = touch ? torque_ix[q] : 0.0;
-      torque_iy[q] = touch ? torque_iy[q] : 0.0;
-      torque_iz[q] = touch ? torque_iz[q] : 0.0;
-      torque_jx[q] = touch ? torque_jx[q] : 0.0;
-      torque_jy[q] = touch ? torque_jy[q] : 0.0;
-      torque_jz[q] = touch ? torque_jz[q] : 0.0;
+      // No torque apart (the arms are positive there: arm · 0 = +0, as a 0 torque was).
+      torque_per_arm_x[q] = touch ? torque_per_arm_x[q] : 0.0;
+      torque_per_arm_y[q] = touch ? torque_per_arm_y[q] : 0.0;
+      torque_per_arm_z[q] = touch ? torque_per_arm_z[q] : 0.0;
     }
   }
 
-  /// force_row, torque_i_row, torque_j_row of lanes [0, count), four at a time: the lanes
+  /// force_row and torque_per_arm_row of lanes [0, count), four at a time: the lanes
   /// up to the next multiple of four are formed too (the step evaluates them as repeats of
   /// its last lane, and does not add them).
   void form_rows(std::size_t count) {
     for (std::size_t q = 0; q < count; q += 4) {
       lanes::columns_to_rows(fx + q, fy + q, fz + q, force_row + q);
-      lanes::columns_to_rows(torque_ix + q, torque_iy + q, torque_iz + q, torque_i_row + q);
-      lanes::columns_to_rows(torque_jx + q, torque_jy + q, torque_jz + q, torque_j_row + q);
+      lanes::columns_to_rows(torque_per_arm_x + q, torque_per_arm_y + q, torque_per_arm_z + q,
+                             torque_per_arm_row + q);
     }
   }
 };

@@ -191,11 +191,14 @@ template <bool Wet> void Simulation::compute_pair_forces() {
           if constexpr (Wet) block_force += L.force_norm[q];
         }
         lanes::subtract_row(force[i].data(), L.force_row[q]);
-        lanes::add_row(torque[i].data(), L.torque_i_row[q]);
+        const lanes::Row torque_per_arm = lanes::load_row(L.torque_per_arm_row[q]);
+        lanes::store_row(torque[i].data(),
+                         lanes::load_row(torque[i].data()) + L.arm_i[q] * torque_per_arm);
         // The second sphere's row or the pair's cross row.
         const std::uint32_t j_row = L.second_sum[q];
         lanes::add_row(force[j_row].data(), L.force_row[q]);
-        lanes::add_row(torque[j_row].data(), L.torque_j_row[q]);
+        lanes::store_row(torque[j_row].data(),
+                         lanes::load_row(torque[j_row].data()) + L.arm_j[q] * torque_per_arm);
       }
       for (std::size_t r = 0; r < carried; ++r) L.set_gathered(r, kept_over[r]);
     }

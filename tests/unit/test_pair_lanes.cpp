@@ -7,6 +7,7 @@
 #include "engine/contact_store.hpp"
 #include "engine/pair_lanes.hpp"
 #include <cmath>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <limits>
 #include <numbers>
@@ -17,6 +18,10 @@ using namespace pendular;
 namespace {
 constexpr double E = 50e6, kAlpha = 0.5, kDt = 5.5e-8;
 const double kMu = std::tan(30.0 * std::numbers::pi / 180.0);
+
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 struct Pair {
   Vec3 xi, xj, vi, vj, wi, wj, shear;
@@ -147,12 +152,12 @@ TEST(PairLanes, EveryLaneEqualsThePairByPairLawToTheBit) {
       EXPECT_EQ(L->fx[q], e.force.x());
       EXPECT_EQ(L->fy[q], e.force.y());
       EXPECT_EQ(L->fz[q], e.force.z());
-      EXPECT_EQ(L->torque_ix[q], e.torque_i.x());
-      EXPECT_EQ(L->torque_iy[q], e.torque_i.y());
-      EXPECT_EQ(L->torque_iz[q], e.torque_i.z());
-      EXPECT_EQ(L->torque_jx[q], e.torque_j.x());
-      EXPECT_EQ(L->torque_jy[q], e.torque_j.y());
-      EXPECT_EQ(L->torque_jz[q], e.torque_j.z());
+      // The sums add arm · (torque per arm) on each sphere.
+      const Vec3 per_arm(L->torque_per_arm_x[q], L->torque_per_arm_y[q], L->torque_per_arm_z[q]);
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_EQ(L->arm_i[q] * per_arm[a], e.torque_i[a]);
+        EXPECT_EQ(L->arm_j[q] * per_arm[a], e.torque_j[a]);
+      }
       EXPECT_EQ(L->slip[q], e.slip);
       force_sum += e.force.norm();
     }
@@ -191,8 +196,9 @@ TEST(PairLanes, MeniscusTermAndRowsEqualThePairByPairStatementsToTheBit) {
     std::vector<Vec3> f(count), ti(count), tj(count);
     for (std::size_t q = 0; q < count; ++q) {
       f[q] = Vec3(L->fx[q], L->fy[q], L->fz[q]);
-      ti[q] = Vec3(L->torque_ix[q], L->torque_iy[q], L->torque_iz[q]);
-      tj[q] = Vec3(L->torque_jx[q], L->torque_jy[q], L->torque_jz[q]);
+      const Vec3 per_arm(L->torque_per_arm_x[q], L->torque_per_arm_y[q], L->torque_per_arm_z[q]);
+      ti[q] = L->arm_i[q] * per_arm;
+      tj[q] = L->arm_j[q] * per_arm;
     }
     L->add_capillary(count);
     L->form_rows(count);
@@ -209,14 +215,15 @@ TEST(PairLanes, MeniscusTermAndRowsEqualThePairByPairStatementsToTheBit) {
         tj[q].setZero();
         ++apart;
       }
+      // The torques as the sums form them: arm · the row (same bits as a torque formed per
+      // component; +0 apart, as the former zero torque).
       for (int a = 0; a < 3; ++a) {
         EXPECT_EQ(L->force_row[q][a], f[q][a]);
-        EXPECT_EQ(L->torque_i_row[q][a], ti[q][a]);
-        EXPECT_EQ(L->torque_j_row[q][a], tj[q][a]);
+        EXPECT_TRUE(same_bits(L->arm_i[q] * L->torque_per_arm_row[q][a], ti[q][a]));
+        EXPECT_TRUE(same_bits(L->arm_j[q] * L->torque_per_arm_row[q][a], tj[q][a]));
       }
       EXPECT_EQ(L->force_row[q][3], 0.0);
-      EXPECT_EQ(L->torque_i_row[q][3], 0.0);
-      EXPECT_EQ(L->torque_j_row[q][3], 0.0);
+      EXPECT_EQ(L->torque_per_arm_row[q][3], 0.0);
       if (L->normal_force[q] > 0.0) {
         EXPECT_EQ(L->force_norm[q], norm);
       }
