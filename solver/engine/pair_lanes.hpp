@@ -73,6 +73,10 @@ struct PairLanes {
   // the contact plane (m/s), and the pair's mean spin about the normal (rad/s).
   alignas(64) double slide_x[kLanes], slide_y[kLanes], slide_z[kLanes];
   alignas(64) double spin[kLanes];
+  // The trial shear force (carried and incremented, before the Coulomb limit), N. Its own
+  // columns: read from and written back to the shear columns, the limit's selects became
+  // masked stores of the lanes that change (slow).
+  alignas(64) double trial_x[kLanes], trial_y[kLanes], trial_z[kLanes];
   alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes]; // contact force on j, N
   // The torques of the shear force are arm · (−(n × Ft)) on each sphere, the arm from its
   // centre to the contact point in the middle of the overlap (m); −(n × Ft) in N, the sums
@@ -132,15 +136,15 @@ struct PairLanes {
       spin[q] = 0.5 * (((wix[q] + wjx[q]) * ux + (wiy[q] + wjy[q]) * uy) + (wiz[q] + wjz[q]) * uz);
     }
     // The shear force carried into the contact plane plus its elastic increment (trial
-    // shear, in the shear columns).
+    // shear, in its own columns).
 #pragma omp simd
     for (std::size_t q = 0; q < count; ++q) {
       double sx = tx[q], sy = ty[q], sz = tz[q];
       physics::carry_shear_lane(nx[q], ny[q], nz[q], slide_x[q], slide_y[q], slide_z[q], spin[q],
                                 stiffness_ratio * kn[q], dt, sx, sy, sz);
-      shear_x[q] = sx;
-      shear_y[q] = sy;
-      shear_z[q] = sz;
+      trial_x[q] = sx;
+      trial_y[q] = sy;
+      trial_z[q] = sz;
     }
     // Coulomb limit; a lane that does not touch keeps no elastic force and forgets its shear
     // if it just separated.
@@ -151,13 +155,17 @@ struct PairLanes {
       // Un = 0 counts as contact (U_creation = 0).
       const bool touch = !(dist2 > reach * reach);
       const double fn = -kn[q] * (distance[q] - reach); // eq. Kn, repulsive magnitude
-      double sx = shear_x[q], sy = shear_y[q], sz = shear_z[q], dissipation;
+      double sx = trial_x[q], sy = trial_y[q], sz = trial_z[q], dissipation;
       physics::coulomb_limit_lane(fn, stiffness_ratio * kn[q], friction_coefficient, sx, sy, sz,
                                   dissipation);
+      // Apart: the history, forgotten if the pair just separated. Read on every lane, not
+      // only where selected: a load under a condition became a masked load.
       const bool separated = normal_force[q] != 0.0;
-      shear_x[q] = touch ? sx : (separated ? 0.0 : tx[q]);
-      shear_y[q] = touch ? sy : (separated ? 0.0 : ty[q]);
-      shear_z[q] = touch ? sz : (separated ? 0.0 : tz[q]);
+      const double apart_x = separated ? 0.0 : tx[q], apart_y = separated ? 0.0 : ty[q];
+      const double apart_z = separated ? 0.0 : tz[q];
+      shear_x[q] = touch ? sx : apart_x;
+      shear_y[q] = touch ? sy : apart_y;
+      shear_z[q] = touch ? sz : apart_z;
       normal_force[q] = touch ? std::max(fn, std::numeric_limits<double>::min()) : 0.0;
       slip[q] = touch ? dissipation : 0.0;
     }
