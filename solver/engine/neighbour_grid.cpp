@@ -1,4 +1,5 @@
 #include "engine/neighbour_grid.hpp"
+#include "engine/lane_transpose.hpp"
 #include "engine/parallel.hpp"
 #include <algorithm>
 #include <cmath>
@@ -8,10 +9,15 @@
 namespace pendular {
 
 namespace {
-/// Whether some particle lies farther than √limit2 from its reference position.
+/// Whether some particle lies farther than √limit2 from its reference position. On padded
+/// rows (Eigen's 3-vector difference and norm were scalar code, a pass every step).
 bool moved_beyond(const Particles& p, const SphereVectors& reference, double limit2) {
-  const std::size_t moved = parallel::sum(p.size(), std::size_t(0), [&](std::size_t i) {
-    return std::size_t((p.position[i] - reference[i]).squaredNorm() > limit2);
+  const PaddedVec3* const x = p.position.data();
+  const PaddedVec3* const x_ref = reference.data();
+  const std::size_t moved = parallel::sum(p.size(), std::size_t(0), [=](std::size_t i) {
+    const lanes::Row d = lanes::load_row(x[i].data()) - lanes::load_row(x_ref[i].data());
+    const lanes::Row d2 = d * d;
+    return std::size_t((d2[0] + d2[1]) + d2[2] > limit2);
   });
   return moved != 0;
 }
