@@ -11,9 +11,9 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
                                  std::size_t particle_count) {
   const std::size_t m = new_first.size();
   if (m >= kIndexLimit || particle_count >= kIndexLimit)
-    throw std::length_error("contact store: " + std::to_string(m) + " pairs of " +
-                            std::to_string(particle_count) +
-                            " particles; both must be below 2^31 (the pair index format)");
+    throw std::length_error(
+        "contact store: " + std::to_string(m) + " pairs of " + std::to_string(particle_count) +
+        " particles; both must be below 2^31 (the 32-bit rows of the step's sums)");
   std::vector<physics::FrictionHistory> carried(m);
   std::vector<double> carried_normal(m, 0.0); // "touching at the last evaluation" is state too
   std::vector<std::uint8_t> carried_meniscus(menisci_enabled ? m : 0, 0);
@@ -57,6 +57,7 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
       if (second[p] / parallel::kBlock != b) line[p] = lines++;
   }
   block_cross_offset[blocks] = lines;
+  cross_row_base = particle_count;
   sum_rows = particle_count + lines;
   cross_offset.assign(particle_count + 1, 0);
   for (std::size_t p = 0; p < m; ++p)

@@ -90,5 +90,9 @@ inline void add_row(double* sum, const double* row) {
 inline void subtract_row(double* sum, const double* row) {
   store_row(sum, load_row(sum) - load_row(row));
 }
+/// sum += scale · row (the product rounded, then the sum: two operations per component).
+inline void add_scaled_row(double* sum, double scale, const double* row) {
+  store_row(sum, load_row(sum) + scale * load_row(row));
+}
 
 } // namespace pendular::lanes

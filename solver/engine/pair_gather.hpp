@@ -114,14 +114,17 @@ template <bool Wet>
                                 int(in.second_sum[k[2]]), int(in.second_sum[k[3]]));
     } else {
       // Four candidates and their pairs' indices with one load each (past the block's last
-      // candidate: the next block's, or the padding; not kept).
+      // candidate: the next block's, or the padding; not kept). The pair state read through
+      // k (normal force, which the next block's thread writes) only for this block's: past
+      // its last candidate the lanes repeat it.
       const auto words = [&](const std::uint32_t* from) {
         return _mm_loadu_si128(reinterpret_cast<const __m128i*>(from + at));
       };
       k_word = words(in.candidate), i_word = words(in.candidate_first);
       j_word = words(in.candidate_second), sum_word = words(in.candidate_second_sum);
+      const std::size_t last = end - 1;
       for (int l = 0; l < 4; ++l)
-        k[l] = in.candidate[at + l], i[l] = in.candidate_first[at + l],
+        k[l] = in.candidate[std::min(at + l, last)], i[l] = in.candidate_first[at + l],
         j[l] = in.candidate_second[at + l];
     }
     __m256d d[4];
@@ -179,7 +182,8 @@ template <bool Wet>
     group_end = std::min(at + 4, end);
     for (std::size_t e = at; e < group_end; ++e) {
       const std::uint32_t k = pair_of(e);
-      const std::uint32_t i = in.first[k], j = in.second[k];
+      const std::uint32_t i = Wet ? in.first[k] : in.candidate_first[e];
+      const std::uint32_t j = Wet ? in.second[k] : in.candidate_second[e];
       const PaddedVec3 &xi = in.position[i], &xj = in.position[j];
       const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
       const double reach = in.radius[i] + in.radius[j];
@@ -191,7 +195,7 @@ template <bool Wet>
       L.normal_force[count] = in.normal_force[k];
       L.dx[count] = dx, L.dy[count] = dy, L.dz[count] = dz;
       L.radius_i[count] = in.radius[i], L.radius_j[count] = in.radius[j];
-      L.second_sum[count] = in.second_sum[k];
+      L.second_sum[count] = Wet ? in.second_sum[k] : in.candidate_second_sum[e];
       count += keep;
     }
   }

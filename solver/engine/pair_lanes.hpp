@@ -1,6 +1,7 @@
 #pragma once
 // The pair loop's structure-of-arrays chunk. The step runs over its pairs in chunks of
-// kLanes pairs that carry a force or must forget one: a scalar gather skips the others,
+// kLanes pairs that carry a force or must forget one: a gather four candidates at a time
+// skips the others (engine/pair_gather.hpp),
 // what the contact law needs is moved into the chunk's columns four lanes at a time (4 × 4
 // transposes of the spheres' padded rows, engine/lane_transpose.hpp), jump-free loops
 // evaluate contact kinematics and the law on every lane at once (SIMD), and a scalar pass
@@ -21,7 +22,7 @@
 namespace pendular {
 
 struct PairLanes {
-  // 32 lanes: the chunk's columns and rows take 15.5 KB, half of a 32 KB first-level data
+  // 32 lanes: the chunk's columns and rows take 14.3 KB, under half of a 32 KB first-level data
   // cache, beside the spheres' and pairs' rows that stream through it. With 64 (31 KB), the
   // columns were evicted between the loops that write and read them: callgrind's cache model
   // counted 4.4 M write misses per 20 steps at 10,000 spheres against 1.2 M with 32.
@@ -224,5 +225,7 @@ struct PairLanes {
     }
   }
 };
+// The cache budget the lane count is chosen for (see kLanes).
+static_assert(sizeof(PairLanes) <= 14.5 * 1024);
 
 } // namespace pendular

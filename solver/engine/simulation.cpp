@@ -33,6 +33,9 @@ void Simulation::step() {
     });
     c.stiffness_young = young;
   }
+  if (contacts.cross_row_base != particles.size()) // the grid rebuilds for a new sphere count
+    throw std::logic_error("pair list built for " + std::to_string(contacts.cross_row_base) +
+                           " spheres, stepping " + std::to_string(particles.size()));
   force_rows_.resize(contacts.sum_rows);
   torque_rows_.resize(contacts.sum_rows);
   if (capillary) { // physics chosen once per step, outside the pair loop
@@ -99,11 +102,13 @@ template <bool Wet> void Simulation::compute_pair_forces() {
     // Every cross row starts the step as "no force" (−0.0, which adds as nothing); the
     // pair adds its result to it if it carries one.
     const lanes::Row no_force = {-0.0, -0.0, -0.0, -0.0};
-    for (std::size_t e = n + c.block_cross_offset[b]; e < n + c.block_cross_offset[b + 1]; ++e) {
+    const std::size_t cross_rows = c.cross_row_base;
+    for (std::size_t e = cross_rows + c.block_cross_offset[b];
+         e < cross_rows + c.block_cross_offset[b + 1]; ++e) {
       lanes::store_row(force[e].data(), no_force);
       lanes::store_row(torque[e].data(), no_force);
     }
-    PairLanes L; // on the thread's stack, 15 KB
+    PairLanes L; // on the thread's stack, 14.3 KB
     double block_slip = 0.0, block_force = 0.0;
     // A dry step looks at its contact candidates only (the pairs that can touch before the
     // next selection, ContactStore::select_candidates); a wet one at every pair of the list.
@@ -128,11 +133,10 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       if (count == 0) continue;
       // Lanes past `count`, up to the next multiple of four, repeat the last kept lane: the
       // four-lane moves and the evaluation read and compute them (their results are never
-      // used), and the pair they name is of this block, which no other thread writes. The
-      // carried lanes are set aside first.
+      // used), and the pair they name is of this block, which no other thread writes.
+      // (With lanes carried, count is a multiple of four: nothing below reads or writes
+      // lanes from count on.)
       const std::size_t lanes_used = (count + 3) / 4 * 4;
-      PairLanes::Gathered kept_over[3];
-      for (std::size_t r = 0; r < carried; ++r) kept_over[r] = L.gathered(count + r);
       for (std::size_t q = count; q < lanes_used; ++q) L.set_gathered(q, L.gathered(count - 1));
       // The lanes' motion and history into columns, four lanes at a time.
       for (std::size_t q = 0; q < lanes_used; q += 4) {
@@ -191,16 +195,13 @@ template <bool Wet> void Simulation::compute_pair_forces() {
           if constexpr (Wet) block_force += L.force_norm[q];
         }
         lanes::subtract_row(force[i].data(), L.force_row[q]);
-        const lanes::Row torque_per_arm = lanes::load_row(L.torque_per_arm_row[q]);
-        lanes::store_row(torque[i].data(),
-                         lanes::load_row(torque[i].data()) + L.arm_i[q] * torque_per_arm);
+        lanes::add_scaled_row(torque[i].data(), L.arm_i[q], L.torque_per_arm_row[q]);
         // The second sphere's row or the pair's cross row.
         const std::uint32_t j_row = L.second_sum[q];
         lanes::add_row(force[j_row].data(), L.force_row[q]);
-        lanes::store_row(torque[j_row].data(),
-                         lanes::load_row(torque[j_row].data()) + L.arm_j[q] * torque_per_arm);
+        lanes::add_scaled_row(torque[j_row].data(), L.arm_j[q], L.torque_per_arm_row[q]);
       }
-      for (std::size_t r = 0; r < carried; ++r) L.set_gathered(r, kept_over[r]);
+      for (std::size_t r = 0; r < carried; ++r) L.set_gathered(r, L.gathered(count + r));
     }
     slip[b] = block_slip;
     force_sum[b] = block_force;

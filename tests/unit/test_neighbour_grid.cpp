@@ -73,16 +73,17 @@ TEST(NeighbourGrid, CandidatesCoverEveryTouchingPairBetweenSelections) {
   std::vector<std::uint32_t> bf, bs;
   std::size_t candidates = 0;
   for (int it = 0; it < 300; ++it) {
-    c.refresh(g, p, true); // what a dry step does first
-    candidates += c.candidate.size();
+    c.refresh(g, p, true);                                        // what a dry step does first
+    const std::size_t selected = c.block_candidate_offset.back(); // without the padding
+    candidates += selected;
     brute_force_pairs(p, 0.0, bf, bs); // pairs touching now
     std::size_t at = 0;
     for (std::size_t b = 0; b < bf.size(); ++b) {
       auto before = [&](std::uint32_t k) {
         return c.first[k] < bf[b] || (c.first[k] == bf[b] && c.second[k] < bs[b]);
       };
-      while (at < c.candidate.size() && before(c.candidate[at])) ++at;
-      ASSERT_TRUE(at < c.candidate.size() && c.first[c.candidate[at]] == bf[b] &&
+      while (at < selected && before(c.candidate[at])) ++at;
+      ASSERT_TRUE(at < selected && c.first[c.candidate[at]] == bf[b] &&
                   c.second[c.candidate[at]] == bs[b])
           << "touching pair " << bf[b] << "-" << bs[b] << " not a candidate at iteration " << it;
     }
@@ -108,7 +109,7 @@ TEST(NeighbourGrid, CandidatesCoverEveryTouchingPairBetweenSelections) {
   ASSERT_FALSE(g.staleness(p, true).candidates);
   c.refresh(g, p, true);
   EXPECT_TRUE(c.candidates_selected);
-  EXPECT_GT(c.candidate.size(), 100u);
+  EXPECT_GT(c.block_candidate_offset.back(), 100u);
 }
 
 // The staleness checks answer from the displacements since the last build (skin/2) and the

@@ -96,19 +96,24 @@ GatherInputs inputs(const Scene& s, bool stretched, const Candidates* c = nullpt
   return in;
 }
 
-bool kept(const Scene& s, std::size_t k, bool wet, bool stretched) {
+bool touching(const Scene& s, std::size_t k) {
   const PaddedVec3 &xi = s.position[s.first[k]], &xj = s.position[s.second[k]];
   const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
   const double reach = s.radius[s.first[k]] + s.radius[s.second[k]];
-  const bool touch = !((dx * dx + dy * dy) + dz * dz > reach * reach);
-  return touch || s.normal_force[k] > 0.0 || (wet && (s.meniscus[k] != 0 || stretched));
+  return !((dx * dx + dy * dy) + dz * dz > reach * reach);
 }
 
-// Runs the gather over entries [begin, end) chunk by chunk, as the step does, and checks
-// every kept lane against the direct test; returns the number of pairs kept.
+bool kept(const Scene& s, std::size_t k, bool wet, bool stretched) {
+  return touching(s, k) || s.normal_force[k] > 0.0 || (wet && (s.meniscus[k] != 0 || stretched));
+}
+
+// Runs the gather over entries [begin, end) chunk by chunk, as the step does, each chunk
+// starting at lane `start` (the step carries up to three kept lanes into the next chunk:
+// those must be left as they are), and checks every kept lane against the direct test;
+// returns the number of pairs kept.
 template <bool Wet>
 std::size_t check_gather(const Scene& s, const Candidates* candidates, std::size_t begin,
-                         std::size_t end, bool stretched) {
+                         std::size_t end, bool stretched, std::size_t start = 0) {
   std::vector<std::size_t> expected;
   for (std::size_t e = begin; e < end; ++e) {
     const std::size_t k = Wet ? e : candidates->pair[e];
@@ -118,12 +123,15 @@ std::size_t check_gather(const Scene& s, const Candidates* candidates, std::size
   auto L = std::make_unique<PairLanes>();
   std::size_t at = begin, seen = 0;
   while (at < end) {
-    const std::size_t count = gather_kept_pairs<Wet>(*L, 0, in, at, end);
+    for (std::size_t q = 0; q < start; ++q) L->pair[q] = 1000000 + std::uint32_t(q);
+    const std::size_t count = gather_kept_pairs<Wet>(*L, start, in, at, end);
     EXPECT_LE(count, PairLanes::kLanes);
     if (at < end) {
       EXPECT_GT(count + 4, PairLanes::kLanes) << "chunk closed with room for four";
     }
-    for (std::size_t q = 0; q < count; ++q, ++seen) {
+    for (std::size_t q = 0; q < start; ++q)
+      EXPECT_EQ(L->pair[q], 1000000 + q) << "carried lane " << q << " overwritten";
+    for (std::size_t q = start; q < count; ++q, ++seen) {
       if (seen >= expected.size()) {
         ADD_FAILURE() << "more lanes than kept pairs";
         return seen;
@@ -155,16 +163,31 @@ TEST(GATHER_SUITE, DryKeepsTouchingAndJustSeparatedCandidatesInOrder) {
   for (std::size_t k = 0; k < s.first.size(); ++k)
     if (k % 3 != 2) chosen.push_back(std::uint32_t(k));
   const Candidates candidates(s, chosen);
-  // Ranges ending 0-3 entries past a multiple of four inside the list (the next entries are
-  // read and must not be kept), and the whole list (its padding is read).
-  std::size_t kept_pairs = 0;
-  for (std::size_t tail = 0; tail < 4; ++tail)
-    kept_pairs = check_gather<false>(s, &candidates, 5, 5 + 4 * 60 + tail, false);
+  // Ranges ending 0-3 entries past a multiple of four inside the list: the gather reads the
+  // next entries, which must not be kept; the sample must have kept pairs there, else a
+  // missing tail mask would pass. Chunks starting at lanes 0-3.
+  const std::size_t begin = 5;
+  for (std::size_t tail = 0; tail < 4; ++tail) {
+    const std::size_t end = begin + 4 * 60 + tail;
+    bool kept_past_end = false;
+    for (std::size_t e = end; e < end + 3; ++e)
+      kept_past_end |= kept(s, candidates.pair[e], false, false);
+    EXPECT_TRUE(tail == 0 || kept_past_end) << "sample: nothing kept past entry " << end;
+    for (std::size_t start = 0; start < 4; ++start)
+      check_gather<false>(s, &candidates, begin, end, false, start);
+  }
+  // The whole list (its padding is read).
   const std::size_t all = check_gather<false>(s, &candidates, 0, candidates.size, false);
-  // Both kinds present and a sizeable share dropped, else the test would not discriminate.
+  // Both kinds present and a sizeable share dropped, and pairs apart kept for their history
+  // (touching at the last evaluation), else the test would not discriminate.
+  std::size_t apart_kept = 0;
+  for (std::size_t e = 0; e < candidates.size; ++e) {
+    const std::size_t k = candidates.pair[e];
+    apart_kept += !touching(s, k) && s.normal_force[k] > 0.0;
+  }
   EXPECT_GT(all, candidates.size / 4);
   EXPECT_LT(all, candidates.size * 9 / 10);
-  EXPECT_GT(kept_pairs, 0u);
+  EXPECT_GT(apart_kept, 10u);
 }
 
 TEST(GATHER_SUITE, ContactAtZeroGapIsKept) {

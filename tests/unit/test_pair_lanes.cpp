@@ -215,8 +215,9 @@ TEST(PairLanes, MeniscusTermAndRowsEqualThePairByPairStatementsToTheBit) {
         tj[q].setZero();
         ++apart;
       }
-      // The torques as the sums form them: arm · the row (same bits as a torque formed per
-      // component; +0 apart, as the former zero torque).
+      // The torque rows as the sums use them (arm · row): the transposes place the lane's
+      // columns, and apart the row is +0, so the torques added are +0 as the former zero
+      // torques were (the first test checks the torques against the reference law).
       for (int a = 0; a < 3; ++a) {
         EXPECT_EQ(L->force_row[q][a], f[q][a]);
         EXPECT_TRUE(same_bits(L->arm_i[q] * L->torque_per_arm_row[q][a], ti[q][a]));
