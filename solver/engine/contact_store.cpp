@@ -58,7 +58,6 @@ void ContactStore::replace_pairs(std::vector<std::uint32_t>&& new_first,
   }
   block_cross_offset[blocks] = lines;
   cross_row_base = particle_count;
-  sum_rows = particle_count + lines;
   cross_offset.assign(particle_count + 1, 0);
   for (std::size_t p = 0; p < m; ++p)
     if (line[p] != ~std::uint32_t(0)) ++cross_offset[second[p] + 1];

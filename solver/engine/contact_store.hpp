@@ -52,10 +52,12 @@ struct ContactStore {
   // The step adds every pair's force and torque into rows of its sums (Simulation): rows
   // [0, N) are the spheres', and each cross-block pair (`second` in a later block than
   // `first`) has one more row, N + its line, lines numbered in pair order; block b's lines
-  // are [block_cross_offset[b], block_cross_offset[b+1]). sum_rows = N + lines.
+  // are [block_cross_offset[b], block_cross_offset[b+1]). sum_rows() = N + lines.
   std::vector<std::uint32_t> block_cross_offset;
   std::size_t cross_row_base = 0; // N of the list
-  std::size_t sum_rows = 0;
+  std::size_t sum_rows() const {
+    return cross_row_base + (block_cross_offset.empty() ? 0 : block_cross_offset.back());
+  }
   // By their `second` particle p: entries [cross_offset[p], cross_offset[p+1]) of
   // `cross_row`, the rows of its cross-block pairs in increasing pair order;
   // cross_owner[e] = p.
@@ -72,9 +74,9 @@ struct ContactStore {
   // the gap given to select_candidates, and those touching at the last evaluation (they
   // must go through the law once more to forget their shear). Block b's candidates are
   // [block_candidate_offset[b], block_candidate_offset[b+1]). With each candidate, its
-  // pair's first, second and second_sum, so that the step reads four candidates' indices with one
-  // load each. All four arrays end with kCandidatePadding repeats of the last candidate
-  // (the step reads candidates four at a time past a block's end).
+  // pair's first, second and second_sum, so that the step reads four candidates' indices
+  // with one load each. All four arrays end with kCandidatePadding repeats of the last
+  // candidate (the step reads candidates four at a time past a block's end).
   std::vector<std::uint32_t> candidate;
   std::vector<std::uint32_t> candidate_first, candidate_second, candidate_second_sum;
   std::vector<std::uint32_t> block_candidate_offset;

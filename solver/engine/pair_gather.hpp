@@ -48,8 +48,9 @@ struct GatherInputs {
 namespace gather_detail {
 #if defined(__AVX2__)
 // For each of the 16 keep masks of four lanes, the 32-bit element indices that move the kept
-// lanes to the front in lane order, the others after them (so the lanes past the kept ones
-// still hold pairs of the block): for doubles (two elements each) and for 32-bit values.
+// lanes to the front in lane order, the others after them (a full permutation, so the lanes
+// past the kept ones hold the group's other entries): for doubles (two elements each) and
+// for 32-bit values.
 struct PackTables {
   alignas(32) std::int32_t doubles[16][8];
   alignas(16) std::int32_t words[16][4];

@@ -22,7 +22,7 @@
 namespace pendular {
 
 struct PairLanes {
-  // 32 lanes: the chunk's columns and rows take 14.3 KB, under half of a 32 KB first-level data
+  // 32 lanes: the chunk's columns and rows take 13.5 KB, under half of a 32 KB first-level data
   // cache, beside the spheres' and pairs' rows that stream through it. With 64 (31 KB), the
   // columns were evicted between the loops that write and read them: callgrind's cache model
   // counted 4.4 M write misses per 20 steps at 10,000 spheres against 1.2 M with 32.
@@ -74,10 +74,6 @@ struct PairLanes {
   // the contact plane (m/s), and the pair's mean spin about the normal (rad/s).
   alignas(64) double slide_x[kLanes], slide_y[kLanes], slide_z[kLanes];
   alignas(64) double spin[kLanes];
-  // The trial shear force (carried and incremented, before the Coulomb limit), N. Its own
-  // columns: read from and written back to the shear columns, the limit's selects became
-  // masked stores of the lanes that change (slow).
-  alignas(64) double trial_x[kLanes], trial_y[kLanes], trial_z[kLanes];
   alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes]; // contact force on j, N
   // The torques of the shear force are arm · (−(n × Ft)) on each sphere, the arm from its
   // centre to the contact point in the middle of the overlap (m); −(n × Ft) in N, the sums
@@ -137,15 +133,15 @@ struct PairLanes {
       spin[q] = 0.5 * (((wix[q] + wjx[q]) * ux + (wiy[q] + wjy[q]) * uy) + (wiz[q] + wjz[q]) * uz);
     }
     // The shear force carried into the contact plane plus its elastic increment (trial
-    // shear, in its own columns).
+    // shear, in the shear columns).
 #pragma omp simd
     for (std::size_t q = 0; q < count; ++q) {
       double sx = tx[q], sy = ty[q], sz = tz[q];
       physics::carry_shear_lane(nx[q], ny[q], nz[q], slide_x[q], slide_y[q], slide_z[q], spin[q],
                                 stiffness_ratio * kn[q], dt, sx, sy, sz);
-      trial_x[q] = sx;
-      trial_y[q] = sy;
-      trial_z[q] = sz;
+      shear_x[q] = sx;
+      shear_y[q] = sy;
+      shear_z[q] = sz;
     }
     // Coulomb limit; a lane that does not touch keeps no elastic force and forgets its shear
     // if it just separated.
@@ -156,11 +152,13 @@ struct PairLanes {
       // Un = 0 counts as contact (U_creation = 0).
       const bool touch = !(dist2 > reach * reach);
       const double fn = -kn[q] * (distance[q] - reach); // eq. Kn, repulsive magnitude
-      double sx = trial_x[q], sy = trial_y[q], sz = trial_z[q], dissipation;
+      double sx = shear_x[q], sy = shear_y[q], sz = shear_z[q], dissipation;
       physics::coulomb_limit_lane(fn, stiffness_ratio * kn[q], friction_coefficient, sx, sy, sz,
                                   dissipation);
-      // Apart: the history, forgotten if the pair just separated. Read on every lane, not
-      // only where selected: a load under a condition became a masked load.
+      // Apart: the history, forgotten if the pair just separated, selected into a value
+      // first: as one nested select per store, GCC made the stores masked stores
+      // (vmaskmovpd, slow on Zen 3) of each branch's lanes. (The history is still read with
+      // masked loads.)
       const bool separated = normal_force[q] != 0.0;
       const double apart_x = separated ? 0.0 : tx[q], apart_y = separated ? 0.0 : ty[q];
       const double apart_z = separated ? 0.0 : tz[q];
@@ -226,6 +224,6 @@ struct PairLanes {
   }
 };
 // The cache budget the lane count is chosen for (see kLanes).
-static_assert(sizeof(PairLanes) <= 14.5 * 1024);
+static_assert(sizeof(PairLanes) <= 13.5 * 1024);
 
 } // namespace pendular

@@ -36,8 +36,8 @@ void Simulation::step() {
   if (contacts.cross_row_base != particles.size()) // the grid rebuilds for a new sphere count
     throw std::logic_error("pair list built for " + std::to_string(contacts.cross_row_base) +
                            " spheres, stepping " + std::to_string(particles.size()));
-  force_rows_.resize(contacts.sum_rows);
-  torque_rows_.resize(contacts.sum_rows);
+  force_rows_.resize(contacts.sum_rows());
+  torque_rows_.resize(contacts.sum_rows());
   if (capillary) { // physics chosen once per step, outside the pair loop
     if (contacts.meniscus_profile.size() != contacts.size()) contacts.reset_meniscus_profiles();
     compute_pair_forces<true>();
@@ -108,18 +108,23 @@ template <bool Wet> void Simulation::compute_pair_forces() {
       lanes::store_row(force[e].data(), no_force);
       lanes::store_row(torque[e].data(), no_force);
     }
-    PairLanes L; // on the thread's stack, 14.3 KB
+    PairLanes L; // on the thread's stack, 13.5 KB
     double block_slip = 0.0, block_force = 0.0;
     // A dry step looks at its contact candidates only (the pairs that can touch before the
     // next selection, ContactStore::select_candidates); a wet one at every pair of the list.
-    GatherInputs gather_inputs{
-        x, rad, first, second, normal_force, normal_stiffness, c.second_sum.data()};
-    gather_inputs.candidate = c.candidate.data();
-    gather_inputs.candidate_first = c.candidate_first.data();
-    gather_inputs.candidate_second = c.candidate_second.data();
-    gather_inputs.candidate_second_sum = c.candidate_second_sum.data();
-    gather_inputs.meniscus = meniscus;
-    gather_inputs.stretched = stretched;
+    const GatherInputs gather_inputs{.position = x,
+                                     .radius = rad,
+                                     .first = first,
+                                     .second = second,
+                                     .normal_force = normal_force,
+                                     .normal_stiffness = normal_stiffness,
+                                     .second_sum = c.second_sum.data(),
+                                     .candidate = c.candidate.data(),
+                                     .candidate_first = c.candidate_first.data(),
+                                     .candidate_second = c.candidate_second.data(),
+                                     .candidate_second_sum = c.candidate_second_sum.data(),
+                                     .meniscus = meniscus,
+                                     .stretched = stretched};
     std::size_t at = Wet ? c.block_pair_offset[b] : c.block_candidate_offset[b];
     const std::size_t end = Wet ? c.block_pair_offset[b + 1] : c.block_candidate_offset[b + 1];
     std::size_t carried = 0; // kept lanes gathered for the next chunk, at its front

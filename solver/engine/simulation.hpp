@@ -81,7 +81,7 @@ private:
   template <bool Wet> void compute_pair_forces();
   bool form_stretched_menisci_ = false;
   void sum_walls_and_integrate();
-  // The step's sums of force and torque, contacts.sum_rows rows: the spheres' (copied to
+  // The step's sums of force and torque, contacts.sum_rows() rows: the spheres' (copied to
   // particles.force and .torque once complete), then the cross-block pairs' (ContactStore).
   SphereVectors force_rows_, torque_rows_;
 };
