@@ -17,20 +17,42 @@ SLURM_MEM       ?=
 SLURM_PARTITION ?=
 SLURM_ACCOUNT   ?=
 SLURM_FLAGS     ?=
+$(call check,SLURM_TIME,slurm_time,one)
+$(call check,SLURM_MEM,slurm_mem,opt)
+$(call check,SLURM_PARTITION SLURM_ACCOUNT,slurm_name,opt)
+$(call check_dollar,RUNNER SLURM_FLAGS)
+# RUNNER and SLURM_FLAGS are words of a command: each reaches the shell quoted, as one
+# argument, so a ; | ` or quote in them is an argument, never shell syntax.
 ifeq ($(RUNNER),slurm)
 run_prefix = srun --job-name=pendular-$(subst /,.,$(patsubst $(RUNS)/%,%,$(1))) --ntasks=1 \
   --cpus-per-task=$(THREADS) --time=$(SLURM_TIME) $(if $(SLURM_MEM),--mem=$(SLURM_MEM)) \
   $(if $(SLURM_PARTITION),--partition=$(SLURM_PARTITION)) \
-  $(if $(SLURM_ACCOUNT),--account=$(SLURM_ACCOUNT)) $(SLURM_FLAGS)
+  $(if $(SLURM_ACCOUNT),--account=$(SLURM_ACCOUNT)) $(call sq_words,$(SLURM_FLAGS))
 else
-run_prefix = $(RUNNER)
+run_prefix = $(call sq_words,$(RUNNER))
 endif
+
+# A RUNS folder made by this layer holds the marker below; `clean` removes only such a
+# folder's campaign folders (OUTPUT_DIRS, each campaign adds its own). The layer marks a
+# folder that is new or empty, or that holds nothing but folders of those names (runs
+# made before the marker existed); it refuses to run in any other folder.
+# SAMPLE: the compacted sample (below); FIGURES: every campaign's pictures, named
+# <campaign>-<figure>.png.
+RUNS_MARKER := $(RUNS)/.pendular-runs
+SAMPLE := $(RUNS)/sample
+FIGURES := $(RUNS)/figures
+OUTPUT_DIRS := $(SAMPLE) $(FIGURES)
+$(RUNS_MARKER):
+	@mkdir -p $(RUNS)
+	@other=$$(ls -A $(RUNS) | LC_ALL=C grep -vxF $(foreach d,$(notdir $(OUTPUT_DIRS)),-e $(d)) \
+	  | head -n 5 | paste -s -d ' '); if [ -n "$$other" ]; then \
+	  echo "RUNS='$(RUNS)' is refused: it holds $$other, which Makefile.studies did not make;" \
+	    "allowed: a new or empty folder, or one made by Makefile.studies (holding $(@F))" >&2; \
+	  exit 2; fi
+	@echo 'Runs made by Makefile.studies; its `clean` removes their campaign folders only.' > $@
 
 .PHONY: FORCE
 FORCE:
-
-# Every campaign's pictures go to one folder, named <campaign>-<figure>.png.
-FIGURES := $(RUNS)/figures
 
 # $(call run_rules,DIR,OVERRIDES,FROM_RUN,CAMPAIGN)
 #   DIR        the run's folder
@@ -40,7 +62,7 @@ FIGURES := $(RUNS)/figures
 #              has been written, i.e. validated, so a bad override stops the campaign
 #              before any work
 define run_rules
-$(1)/scene.toml: $$(BASE_SCENE) FORCE | $$(SOLVER)
+$(1)/scene.toml: $$(BASE_SCENE) FORCE | $$(SOLVER) $$(RUNS_MARKER)
 	@mkdir -p $$(@D)
 	@$$(SOLVER) scene $$(BASE_SCENE) $(2) > $$@.new || { rm -f $$@.new; exit 2; }
 	@if cmp -s <(grep -v '^#' $$@.new) <(grep -v '^#' $$@ 2>/dev/null); then rm -f $$@.new; \
@@ -71,7 +93,6 @@ dry_overrides = --set 'stages=["friction", "triaxial"]' --set loading.confinemen
 
 # The compacted sample of this scale, shared by every campaign: generation and isotropic
 # compaction at 1° friction, saved as state.h5 for the runs to start from.
-SAMPLE := $(RUNS)/sample
 sample_overrides := --set 'stages=["generate", "compact", "save_state"]'
 $(eval $(call run_rules,$(SAMPLE),$(sample_overrides),,sample))
 $(eval $(call campaign_scenes,sample))

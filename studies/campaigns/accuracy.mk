@@ -41,8 +41,20 @@ ACCURACY_SEEDS_5000  ?= 1 2
 ACCURACY_SEEDS_10000 ?= 1
 # Confinements added to the reference and to the scale's own settings for Φ and c.
 ACCURACY_CONFINEMENTS ?= 5 20
+ACCURACY_ROW_STEPS ?= 200
+$(call check,ACCURACY_STATES,state,some)
+$(call check,ACCURACY_CONFINEMENT ACCURACY_SUCTION,kpa,one)
+$(call check,ACCURACY_CONFINEMENTS,kpa)
+$(call check,ACCURACY_MAX_STRAIN ACCURACY_REF_SAFETY ACCURACY_REF_INERTIAL ACCURACY_REF_TABLES,real,one)
+$(call check,ACCURACY_SAFETY ACCURACY_INERTIAL ACCURACY_DAMPING ACCURACY_SKIN ACCURACY_TABLES,real)
+$(call check,ACCURACY_EXACT_STRAIN,real,opt)
+$(call check,ACCURACY_MODELS,model)
+$(call check,ACCURACY_FLOOR ACCURACY_SIZES,count)
+$(call check,ACCURACY_ROW_STEPS,count,one)
+$(call check,$(addprefix ACCURACY_SEEDS_,$(ACCURACY_SIZES)),count)
 
 ACCURACY := $(RUNS)/accuracy
+OUTPUT_DIRS += $(ACCURACY)
 
 # Inertial number I = ε̇·d·√(ρ/p) (GDR MiDi 2004), d the mean diameter Rmin + Rmax of the
 # uniform radius distribution, p = σ3: the strain rate of I, from the base scene's keys.
@@ -50,9 +62,15 @@ acc_scene_key = $(shell awk -v want='$(1)' '/^[ \t]*\[/ { s = $$0; gsub(/[][ \t]
   { l = $$0; sub(/#.*/, "", l); n = index(l, "="); if (!n) next; k = substr(l, 1, n - 1); \
   v = substr(l, n + 1); gsub(/[ \t]/, "", k); gsub(/[ \t]/, "", v); \
   if ((s == "" ? k : s "." k) == want) { print v; exit } }' $(BASE_SCENE))
-acc_scale_count := $(call acc_scene_key,particles.count)
-acc_rate_per_I := $(shell awk 'BEGIN { printf "%.10g", 1 / (($(call acc_scene_key,particles.radius_min) + \
-  $(call acc_scene_key,particles.radius_max)) * sqrt($(call acc_scene_key,particles.density) / \
+# The base scene's values that enter the awk programs here: numbers only (the file is
+# read as text, before the solver has checked it).
+acc_keys := particles.count particles.radius_min particles.radius_max particles.density \
+  loading.strain_rate engine.timestep_safety
+$(foreach k,$(acc_keys),$(eval base_scene.$(k) := $$(call acc_scene_key,$(k))))
+$(call check,$(addprefix base_scene.,$(acc_keys)),real,opt)
+acc_scale_count := $(base_scene.particles.count)
+acc_rate_per_I := $(shell awk 'BEGIN { printf "%.10g", 1 / (($(base_scene.particles.radius_min) + \
+  $(base_scene.particles.radius_max)) * sqrt($(base_scene.particles.density) / \
   ($(ACCURACY_CONFINEMENT) * 1e3))) }')
 acc_rate = $(shell awk 'BEGIN { printf "%.6g", $(1) * $(acc_rate_per_I) }')
 
@@ -60,14 +78,13 @@ acc_rate = $(shell awk 'BEGIN { printf "%.6g", $(1) * $(acc_rate_per_I) }')
 # ACCURACY_ROW_STEPS steps), so that the peak's moving average spans the same strain
 # whatever the time step or the rate: $(call acc_rows,FACTOR), FACTOR = the knob's
 # dt·ε̇ relative to the reference's.
-ACCURACY_ROW_STEPS ?= 200
 acc_rows = --set output.series_interval=$(shell awk 'BEGIN { n = int($(ACCURACY_ROW_STEPS) / \
   ($(1)) + 0.5); print n < 1 ? 1 : n }')
 
 # The scale's own settings (timestep_safety: the solver's default 0.3 when the base scene
 # leaves it out) on the reference's strain spacing of rows.
-acc_scale_rows = $(call acc_rows,$(or $(call acc_scene_key,engine.timestep_safety),0.3) * \
-  $(call acc_scene_key,loading.strain_rate) / ($(ACCURACY_REF_SAFETY) * \
+acc_scale_rows = $(call acc_rows,$(or $(base_scene.engine.timestep_safety),0.3) * \
+  $(base_scene.loading.strain_rate) / ($(ACCURACY_REF_SAFETY) * \
   $(call acc_rate,$(ACCURACY_REF_INERTIAL))))
 
 # The reference of one state (dry or wet), as overrides of the base scene. Equilibrium

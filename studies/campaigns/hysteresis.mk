@@ -6,8 +6,10 @@
 # contacts only. Run ids: sigma3-<σ3>kPa_suction-<Δu>kPa_<branch>.
 HYSTERESIS_SUCTION     ?= 20
 HYSTERESIS_CONFINEMENT ?= 10
+$(call check,HYSTERESIS_SUCTION HYSTERESIS_CONFINEMENT,kpa,one)
 
 HYSTERESIS := $(RUNS)/hysteresis
+OUTPUT_DIRS += $(HYSTERESIS)
 $(foreach b,drying wetting,$(eval $(call run_rules,\
   $(HYSTERESIS)/sigma3-$(HYSTERESIS_CONFINEMENT)kPa_suction-$(HYSTERESIS_SUCTION)kPa_$(b),\
   $(call wet_overrides,$(HYSTERESIS_SUCTION),$(b),$(HYSTERESIS_CONFINEMENT)),$(SAMPLE),hysteresis)))

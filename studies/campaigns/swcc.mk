@@ -9,8 +9,11 @@
 SWCC_HIGH   ?= 5000
 SWCC_LOW    ?= 20
 SWCC_LEVELS ?= 12
+$(call check,SWCC_HIGH SWCC_LOW,kpa,one)
+$(call check,SWCC_LEVELS,count,one)
 
 SWCC := $(RUNS)/swcc
+OUTPUT_DIRS += $(SWCC)
 swcc_overrides = --set 'stages=["friction", "suction_path"]' --set 'capillary.branch="$(1)"' \
   --set capillary.suction=$(2)e3 --set 'capillary.path_log=[$(2)e3, $(3)e3, $(SWCC_LEVELS)]'
 $(eval $(call run_rules,$(SWCC)/wetting,$(call swcc_overrides,wetting,$(SWCC_HIGH),$(SWCC_LOW)),\

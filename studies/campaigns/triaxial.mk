@@ -6,15 +6,18 @@
 #               path values of its Sr table); every confinement also gets a dry run
 # TRIAXIAL_SET  extra key=value overrides for every run of the campaign, e.g.
 #               TRIAXIAL_SET=loading.max_axial_strain=0.05 (the runs are identical up to
-#               the end strain, so peaks that come earlier do not change)
+#               the end strain, so peaks that come earlier do not change); each reaches
+#               the solver as one quoted argument, as written
 # Run ids: sigma3-<σ3>kPa_dry and sigma3-<σ3>kPa_suction-<Δu>kPa_wetting.
 CONFINEMENTS ?= 5 10 20
 SUCTIONS     ?= 5000 3000 80 50 30 20
 TRIAXIAL_SET ?=
-triaxial_set := $(foreach o,$(TRIAXIAL_SET),--set '$(o)')
+$(call check,CONFINEMENTS SUCTIONS,kpa)
+$(call check,TRIAXIAL_SET,set)
+triaxial_set := $(foreach o,$(TRIAXIAL_SET),--set $(call sq,$(o)))
 
 TRIAXIAL := $(RUNS)/triaxial
-
+OUTPUT_DIRS += $(TRIAXIAL)
 
 $(foreach c,$(CONFINEMENTS),$(eval $(call run_rules,$(TRIAXIAL)/sigma3-$(c)kPa_dry,\
   $(call dry_overrides,$(c)) $(triaxial_set),$(SAMPLE),triaxial)))
