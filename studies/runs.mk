@@ -35,7 +35,8 @@ endif
 # A RUNS folder made by this layer holds the marker below; `clean` removes only such a
 # folder's campaign folders (OUTPUT_DIRS, each campaign adds its own). The layer marks a
 # folder that is new or empty, or that holds nothing but folders of those names (runs
-# made before the marker existed); it refuses to run in any other folder.
+# made before the marker existed, or a concurrent make that marked it first); it refuses
+# to run in any other folder.
 # SAMPLE: the compacted sample (below); FIGURES: every campaign's pictures, named
 # <campaign>-<figure>.png.
 RUNS_MARKER := $(RUNS)/.pendular-runs
@@ -44,7 +45,7 @@ FIGURES := $(RUNS)/figures
 OUTPUT_DIRS := $(SAMPLE) $(FIGURES)
 $(RUNS_MARKER):
 	@mkdir -p $(RUNS)
-	@other=$$(ls -A $(RUNS) | LC_ALL=C grep -vxF $(foreach d,$(notdir $(OUTPUT_DIRS)),-e $(d)) \
+	@other=$$(ls -A $(RUNS) | LC_ALL=C grep -vxF $(foreach d,$(@F) $(notdir $(OUTPUT_DIRS)),-e $(d)) \
 	  | head -n 5 | paste -s -d ' '); if [ -n "$$other" ]; then \
 	  echo "RUNS='$(RUNS)' is refused: it holds $$other, which Makefile.studies did not make;" \
 	    "allowed: a new or empty folder, or one made by Makefile.studies (holding $(@F))" >&2; \
