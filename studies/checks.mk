@@ -37,8 +37,8 @@ only = $(if $(1),$(if $(call drop,$(1),$(2)),,ok))
 # exponent.
 ok_count = $(and $(call only,$(1),$(digits)),$(if $(filter 0%,$(1)),,ok))
 what_count := a positive whole number such as 2
-ok_decimal = $(and $(call only,$(subst .,,$(1)),$(digits)),$(filter 1 2,$(words $(subst ., ,$(1)))),\
-  $(if $(findstring ..,$(1)),,ok))
+ok_decimal = $(and $(call only,$(subst .,,$(1)),$(digits)),\
+  $(filter 1 2,$(words $(subst ., ,$(1)))),$(if $(findstring ..,$(1)),,ok))
 ok_kpa = $(and $(call ok_decimal,$(1)),$(if $(filter .% %.,$(1)),,ok))
 what_kpa := a decimal number of kPa such as 10 or 2.5 (no sign$(comma) no exponent)
 ok_real = $(call ok_real_parts,$(subst e, ,$(subst E,e,$(1))),$(1))
@@ -49,17 +49,20 @@ what_real := a non-negative number such as 0.3$(comma) 3e-4 or 4
 ok_name = $(call only,$(1),$(letters) $(digits) _ -)
 what_name := a name of letters$(comma) digits$(comma) _ and -
 ok_path = $(call only,$(1),$(letters) $(digits) _ . / + $(comma) @ -)
-what_path := a path of letters$(comma) digits and / . _ - + $(comma) @ (no spaces$(comma) quotes or other shell characters)
+what_path := a path of letters$(comma) digits and / . _ - + $(comma) @ (no spaces$(comma) \
+  quotes or other shell characters)
 ok_set = $(and $(filter-out =% %=,$(1)),$(findstring =,$(1)),\
   $(call only,$(firstword $(subst =, ,$(1))),$(letters) $(digits) _ .))
-what_set := key=value overrides of the scene (a key of letters$(comma) digits$(comma) _ and .$(comma) then =$(comma) then a TOML value)$(comma) separated by spaces$(comma) no spaces inside one
+what_set := key=value overrides of the scene (a key of letters$(comma) digits$(comma) _ and \
+  .$(comma) then =$(comma) then a TOML value)$(comma) separated by spaces$(comma) no spaces inside one
 ok_state = $(filter dry wet,$(1))
 what_state := dry and/or wet
 ok_model = $(filter table exact toroidal,$(1))
 what_model := table$(comma) exact and/or toroidal (the capillary models)
 ok_slurm_time = $(or $(filter UNLIMITED INFINITE,$(1)),$(call only,$(1),$(digits) : -))
 what_slurm_time := a Slurm time limit such as 90$(comma) 24:00:00 or 2-12:00:00
-ok_slurm_mem = $(call only,$(patsubst %K,%,$(patsubst %M,%,$(patsubst %G,%,$(patsubst %T,%,$(1))))),$(digits))
+ok_slurm_mem = $(call only,$(patsubst %K,%,$(patsubst %M,%,$(patsubst %G,%,$(patsubst %T,%,\
+  $(1))))),$(digits))
 what_slurm_mem := a Slurm memory size such as 4000 or 4G
 ok_slurm_name = $(call only,$(1),$(letters) $(digits) _ . $(comma) -)
 what_slurm_name := a Slurm partition or account name of letters$(comma) digits and _ . - $(comma)
@@ -87,15 +90,17 @@ check_dollar = $(foreach v,$(1),$(if $(call from_outside,$(v)),$(if $(findstring
 # $(call check_runs): RUNS is one path that is neither the file system's root, nor the
 # source tree or a folder above it, nor inside a folder or file of the source tree that
 # git tracks (nor in .git); outside a git checkout, a RUNS inside the tree must be under
-# runs/.
+# runs/. Symbolic links are resolved (realpath) before the comparison.
+runs_allowed := allowed: a folder outside the source tree$(comma) or inside it but not in \
+  a tracked folder (e.g. runs/quick)
 check_runs = $(call check,RUNS,path,one)$(call check_runs_place,$(shell realpath -m -- \
   $(call sq,$(RUNS))),$(shell realpath -- $(call sq,$(CURDIR))))
 check_runs_place = $(if $(or $(filter /,$(1)),$(filter $(1) $(1)/%,$(2))),\
-  $(call refuse,RUNS,it is the source tree or a folder that holds it; allowed: a folder \
-  outside the source tree$(comma) or inside it but not in a tracked folder (e.g. runs/quick)),\
+  $(call refuse,RUNS,it is the source tree or a folder that holds it; $(runs_allowed)),\
   $(if $(filter $(2)/%,$(1)),$(call check_runs_top,$(firstword $(subst /, ,$(1:$(2)/%=%))),$(2))))
-check_runs_top = $(if $(or $(filter .git,$(1)),$(if $(shell git -C $(call sq,$(2)) rev-parse \
-  --is-inside-work-tree 2>/dev/null),$(shell git -C $(call sq,$(2)) ls-files -- $(call sq,$(1)) \
-  | head -n 1),$(filter-out runs,$(1)))),$(call refuse,RUNS,it lies in $(1) of the source tree (a \
-  folder or file that git tracks$(comma) or outside a git checkout not runs/); allowed: a folder outside the source tree$(comma) or inside it but not \
-  in a tracked folder (e.g. runs/quick)))
+# $(call check_runs_top,TOP,SOURCE_TREE): TOP, RUNS's first folder in the tree.
+check_runs_top = $(if $(or $(filter .git,$(1)),$(if $(call in_git,$(2)),$(call tracked,$(2),$(1)),\
+  $(filter-out runs,$(1)))),$(call refuse,RUNS,it lies in $(1) of the source tree (tracked by \
+  git$(comma) or outside a git checkout not runs/); $(runs_allowed)))
+in_git = $(shell git -C $(call sq,$(1)) rev-parse --is-inside-work-tree 2>/dev/null)
+tracked = $(shell git -C $(call sq,$(1)) ls-files -- $(call sq,$(2)) | head -n 1)

@@ -32,17 +32,16 @@ else
 run_prefix = $(call sq_words,$(RUNNER))
 endif
 
-# A RUNS folder made by this layer holds the marker below; `clean` removes only such a
-# folder's campaign folders (OUTPUT_DIRS, each campaign adds its own). The layer marks a
-# folder that is new or empty, or that holds nothing but folders of those names (runs
-# made before the marker existed, or a concurrent make that marked it first); it refuses
-# to run in any other folder.
-# SAMPLE: the compacted sample (below); FIGURES: every campaign's pictures, named
-# <campaign>-<figure>.png.
-RUNS_MARKER := $(RUNS)/.pendular-runs
+# The folders the layer makes in RUNS: SAMPLE, the compacted sample (below); FIGURES,
+# every campaign's pictures, named <campaign>-<figure>.png; each campaign adds its own.
 SAMPLE := $(RUNS)/sample
 FIGURES := $(RUNS)/figures
 OUTPUT_DIRS := $(SAMPLE) $(FIGURES)
+# A RUNS made by this layer holds RUNS_MARKER; `clean` removes only such a folder's
+# OUTPUT_DIRS. The layer marks a folder that is new or empty, or that holds nothing but
+# folders of those names (runs made before the marker existed) or a marker that a
+# concurrent make has just written; it refuses to run in any other folder.
+RUNS_MARKER := $(RUNS)/.pendular-runs
 $(RUNS_MARKER):
 	@mkdir -p $(RUNS)
 	@other=$$(ls -A $(RUNS) | LC_ALL=C grep -vxF $(foreach d,$(@F) $(notdir $(OUTPUT_DIRS)),-e $(d)) \
