@@ -17,9 +17,12 @@ bad() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 # axes cost about a second of awk calls. A variable under test, given later, wins.
 lean=(ACCURACY_STATES=dry ACCURACY_SIZES= ACCURACY_SAFETY= ACCURACY_INERTIAL= ACCURACY_FLOOR=
   ACCURACY_CONFINEMENTS= ACCURACY_DAMPING= ACCURACY_SKIN= CONFINEMENTS=5 SUCTIONS=)
-backtick="1\`touch $canary\`"
-quote="1';touch $canary;'"
-every=("$backtick" "1\$\$(touch $canary)" "1\$(shell touch $canary)" "$quote" "1\";touch $canary;\"")
+# Without spaces (bash's brace expansion makes `touch CANARY` of {touch,CANARY}), so that
+# each is one word for Make, as a key=value override must be.
+backtick="1\`{touch,$canary}\`"
+quote="1';{touch,$canary};'"
+every=("$backtick" "1\$\$({touch,$canary})" "1\$(shell touch $canary)" "$quote"
+  "1\";{touch,$canary};\"")
 
 n=0
 try() { # try TARGET VARIABLE VALUE [make arguments...]: sets out, runs; 0 if make succeeded
@@ -36,10 +39,11 @@ refused() { # refused TARGET VARIABLE VALUE [make arguments...]
   grep -qF -- "$2='$3' is refused: " "$out" || bad "$2='$3': no refusal naming it: $(tail -n 2 "$out")"
   [ ! -e "$runs" ] || bad "$2='$3': refused, yet $runs was made"
 }
-literal() { # literal TARGET VARIABLE VALUE PAYLOAD [make arguments...]: fails, PAYLOAD as written
-  local payload=$4
+literal() { # literal TARGET VARIABLE VALUE PAYLOAD [make arguments...]: Make lets it through,
+  local payload=$4 # the command refuses it, quoting PAYLOAD as written
   if try "$1" "$2" "$3" "${@:5}"; then bad "$2='$3' accepted by $1"; fi
   [ ! -e "$canary" ] || bad "$2='$3' ran its payload ($1)"
+  ! grep -qF -- "$2='$3' is refused" "$out" || bad "$2='$3' refused by Make: it is a legal word"
   grep -qF -- "$payload" "$out" || bad "$2='$3': '$payload' did not reach the command as written: $(tail -n 2 "$out")"
 }
 
@@ -80,7 +84,7 @@ try triaxial-scenes CONFINEMENTS "5 2.5" SUCTIONS=30 || bad "CONFINEMENTS='5 2.5
 grep -qx 'confinement = 2500' "$runs/triaxial/sigma3-2.5kPa_suction-30kPa_wetting/scene.toml" 2> /dev/null ||
   bad "CONFINEMENTS=2.5 did not give a run at 2500 Pa"
 # A command prefix: words, each one argument (a ';' is part of an argument: no command).
-try sample-runs RUNNER "env;touch $canary;" && bad "RUNNER='env;touch ...;' succeeded"
+try sample-runs RUNNER "env;{touch,$canary};" && bad "RUNNER='env;{touch,...};' succeeded"
 [ ! -e "$canary" ] || bad "RUNNER ran its payload"
 try sample-runs RUNNER "nice -n 5" -n || bad "RUNNER='nice -n 5' refused: $(tail -n 2 "$out")"
 grep -qF "'nice' '-n' '5' " "$out" || bad "RUNNER='nice -n 5' is not passed as three words"
