@@ -25,12 +25,14 @@ raw = $(if $(call from_outside,$(1)),$(value $(1)),$($(1)))
 refuse = $(error $(1)='$(call raw,$(1))' is refused: $(2))
 
 # Characters, and $(call drop,TEXT,CHARACTERS): TEXT without any of them. The checks are
-# Make's own text functions: no value is handed to a shell to be checked.
+# Make's own text functions: no value is handed to a shell to be checked. (Make strips
+# the blanks around an $(if)/$(and) argument before expanding it, not those of what it
+# expands to: hence the $(strip ...) of results.)
 digits := 0 1 2 3 4 5 6 7 8 9
 letters := a b c d e f g h i j k l m n o p q r s t u v w x y z \
   A B C D E F G H I J K L M N O P Q R S T U V W X Y Z
 drop = $(if $(2),$(call drop,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
-only = $(if $(1),$(if $(call drop,$(1),$(2)),,ok))
+only = $(if $(1),$(if $(strip $(call drop,$(1),$(2))),,ok))
 
 # Kinds of value: ok_KIND, non-empty when one word is of the kind; what_KIND, what the
 # refusal says is allowed. kPa values get "e3" appended in the scenes, so they take no
@@ -43,8 +45,9 @@ ok_kpa = $(and $(call ok_decimal,$(1)),$(if $(filter .% %.,$(1)),,ok))
 what_kpa := a decimal number of kPa such as 10 or 2.5 (no sign$(comma) no exponent)
 ok_real = $(call ok_real_parts,$(subst e, ,$(subst E,e,$(1))),$(1))
 ok_real_parts = $(and $(call ok_decimal,$(firstword $(1))),$(if $(filter e% %e,$(2)),,ok),\
-  $(if $(findstring ee,$(2)),,ok),$(filter 1 2,$(words $(1))),$(if $(word 2,$(1)),\
-  $(call only,$(patsubst +%,%,$(patsubst -%,%,$(word 2,$(1)))),$(digits)),ok))
+  $(if $(findstring ee,$(2)),,ok),$(filter 1 2,$(words $(1))),\
+  $(if $(word 2,$(1)),$(call ok_exponent,$(word 2,$(1))),ok))
+ok_exponent = $(call only,$(patsubst +%,%,$(patsubst -%,%,$(1))),$(digits))
 what_real := a non-negative number such as 0.3$(comma) 3e-4 or 4
 ok_name = $(call only,$(1),$(letters) $(digits) _ -)
 what_name := a name of letters$(comma) digits$(comma) _ and -
@@ -54,7 +57,8 @@ what_path := a path of letters$(comma) digits and / . _ - + $(comma) @ (no space
 ok_set = $(and $(filter-out =% %=,$(1)),$(findstring =,$(1)),\
   $(call only,$(firstword $(subst =, ,$(1))),$(letters) $(digits) _ .))
 what_set := key=value overrides of the scene (a key of letters$(comma) digits$(comma) _ and \
-  .$(comma) then =$(comma) then a TOML value)$(comma) separated by spaces$(comma) no spaces inside one
+  .$(comma) then =$(comma) then a TOML value)$(comma) separated by spaces$(comma) no spaces \
+  inside one
 ok_state = $(filter dry wet,$(1))
 what_state := dry and/or wet
 ok_model = $(filter table exact toroidal,$(1))
@@ -82,7 +86,7 @@ what_n_ := $(space)(values separated by spaces$(comma) or none)
 check = $(foreach v,$(1),$(call check_one,$(v),$(2),$(3)))
 check_one = $(call check_dollar,$(1))$(if $(and $(call n_ok_$(3),$(call raw,$(1))),\
   $(call all_ok,$(2),$(call raw,$(1)))),,$(call refuse,$(1),allowed: $(what_$(2))$(what_n_$(3))))
-all_ok = $(if $(strip $(foreach w,$(2),$(if $(call ok_$(1),$(w)),,bad))),,ok)
+all_ok = $(if $(strip $(foreach w,$(2),$(if $(strip $(call ok_$(1),$(w))),,bad))),,ok)
 # $(call check_dollar,VARIABLES): refuse a '$' in a value from outside.
 check_dollar = $(foreach v,$(1),$(if $(call from_outside,$(v)),$(if $(findstring $$,$(value $(v))),\
   $(call refuse,$(v),Make would expand its '$$'$(comma) so '$$' is not allowed))))

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Hostile campaign variables (docs/studies.md, "Campaign variables"). Values that a shell
-# or Make would evaluate (backticks, $(...), $(shell ...), quotes) never run: a canary
-# file they would create stays absent. A number, name or path holding them is refused
+# Hostile campaign variables (docs/studies.md, "Campaign variables: what is allowed").
+# Values that a shell or Make would evaluate (backticks, $(...), $(shell ...), quotes)
+# never run: a canary file they would create stays absent. A number, name or path holding them is refused
 # before any work, by a message naming the variable and its value; a free-form word
 # (TRIAXIAL_SET, RUNNER, SLURM_FLAGS) reaches its command as written, one argument.
 # RUNS and BUILD with a space, and RUNS in the source tree, are refused. `clean` removes
@@ -33,14 +33,18 @@ try() { # try TARGET VARIABLE VALUE [make arguments...]: sets out, runs; 0 if ma
   rm -f "$canary"
   campaign "$runs" "${lean[@]}" "$@" "$target" "$var=$value" > "$out" 2>&1
 }
-refused() { # refused TARGET VARIABLE VALUE [make arguments...]
+# refused TARGET VARIABLE VALUE [make arguments...]: Make refuses VALUE, naming it, and
+# nothing is made.
+refused() {
   if try "$@"; then bad "$2='$3' accepted by $1"; fi
   [ ! -e "$canary" ] || bad "$2='$3' ran its payload ($1)"
   grep -qF -- "$2='$3' is refused: " "$out" || bad "$2='$3': no refusal naming it: $(tail -n 2 "$out")"
   [ ! -e "$runs" ] || bad "$2='$3': refused, yet $runs was made"
 }
-literal() { # literal TARGET VARIABLE VALUE PAYLOAD [make arguments...]: Make lets it through,
-  local payload=$4 # the command refuses it, quoting PAYLOAD as written
+# literal TARGET VARIABLE VALUE PAYLOAD [make arguments...]: Make lets VALUE through and
+# the command it reaches refuses it, quoting PAYLOAD as written.
+literal() {
+  local payload=$4
   if try "$1" "$2" "$3" "${@:5}"; then bad "$2='$3' accepted by $1"; fi
   [ ! -e "$canary" ] || bad "$2='$3' ran its payload ($1)"
   ! grep -qF -- "$2='$3' is refused" "$out" || bad "$2='$3' refused by Make: it is a legal word"
@@ -63,8 +67,11 @@ done
 refused status ACCURACY_INERTIAL "$quote" -n
 refused status ACCURACY_CONFINEMENT "$quote" -n
 for v in JOBS SCALE SLURM_TIME ACCURACY_STATES ACCURACY_MODELS; do refused status "$v" "$backtick" -n; done
+# Malformed numbers: the grammar, not only the characters.
 refused status CONFINEMENTS abc -n
 refused status THREADS 0 -n
+refused status SWCC_HIGH 1.2.3 -n
+refused status ACCURACY_SAFETY "0.1 1e-" -n
 
 # Free-form key=value overrides reach the solver as one argument each: the solver
 # refuses the value and quotes it back whole; a '$' is refused by Make itself.
