@@ -29,6 +29,7 @@ add_library(pendular_solver STATIC
   loading/triaxial.cpp
   loading/wetting.cpp
   loading/initial_overlap.cpp
+  loading/physical_checks.cpp
   io/scene.cpp
   io/state_file.cpp
   io/vtk_writer.cpp

@@ -7,11 +7,12 @@
 
 namespace pendular::loading {
 
-namespace {
 const char* wall_name(int w) {
   static const char* names[] = {"lower x", "lower y", "lower z", "upper x", "upper y", "upper z"};
   return names[w];
 }
+
+namespace {
 std::string fmt(const char* f, double a) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, a);
@@ -19,7 +20,9 @@ std::string fmt(const char* f, double a) {
 }
 } // namespace
 
-LargestOverlap largest_overlap(const Particles& p, const WallBox& walls) {
+LargestOverlap largest_overlap(const Particles& p, const WallBox& walls,
+                               const std::vector<std::uint32_t>& first,
+                               const std::vector<std::uint32_t>& second) {
   LargestOverlap worst;
   const std::size_t n = p.size();
   // Walls: the infinite-radius limit, overlap relative to the sphere's radius.
@@ -31,10 +34,6 @@ LargestOverlap largest_overlap(const Particles& p, const WallBox& walls) {
       for (const auto& [depth, w] : {std::pair{lo, a}, std::pair{hi, a + 3}})
         if (depth > 0 && depth / r > worst.relative) worst = {depth / r, depth, i, i, w};
     }
-  // Pairs: candidates closer than contact (no reach, no skin), then the exact overlap.
-  NeighbourGrid grid(0.0, 0.0);
-  std::vector<std::uint32_t> first, second;
-  grid.build(p, first, second);
   for (std::size_t k = 0; k < first.size(); ++k) {
     const std::size_t i = first[k], j = second[k];
     const double depth = p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm();
@@ -42,6 +41,14 @@ LargestOverlap largest_overlap(const Particles& p, const WallBox& walls) {
     if (depth > 0 && rel > worst.relative) worst = {rel, depth, i, j, -1};
   }
   return worst;
+}
+
+LargestOverlap largest_overlap(const Particles& p, const WallBox& walls) {
+  // Pairs: candidates closer than contact (no reach, no skin), then the exact overlap.
+  NeighbourGrid grid(0.0, 0.0);
+  std::vector<std::uint32_t> first, second;
+  grid.build(p, first, second);
+  return largest_overlap(p, walls, first, second);
 }
 
 std::string check_initial_state(const Particles& p, const WallBox& walls) {
@@ -67,15 +74,16 @@ std::string check_initial_state(const Particles& p, const WallBox& walls) {
   }
   const LargestOverlap w = largest_overlap(p, walls);
   if (w.relative <= kMaxInitialOverlap) return "";
-  const std::string allowed = ": allowed: overlaps up to " + fmt("%g", 100 * kMaxInitialOverlap) +
-                              "% (docs/physics.md, \"Initial overlaps\")";
+  return describe(w) + ": allowed: overlaps up to " + fmt("%g", 100 * kMaxInitialOverlap) +
+         "% (docs/physics.md, \"Initial overlaps\")";
+}
+
+std::string describe(const LargestOverlap& w) {
   if (w.wall >= 0)
     return "particle " + std::to_string(w.i) + " overlaps the " + wall_name(w.wall) + " wall by " +
-           fmt("%.3g", w.depth) + " m, " + fmt("%.3g", 100 * w.relative) + "% of its radius" +
-           allowed;
+           fmt("%.3g", w.depth) + " m, " + fmt("%.3g", 100 * w.relative) + "% of its radius";
   return "particles " + std::to_string(w.i) + " and " + std::to_string(w.j) + " overlap by " +
-         fmt("%.3g", w.depth) + " m, " + fmt("%.3g", 100 * w.relative) + "% of the smaller radius" +
-         allowed;
+         fmt("%.3g", w.depth) + " m, " + fmt("%.3g", 100 * w.relative) + "% of the smaller radius";
 }
 
 } // namespace pendular::loading

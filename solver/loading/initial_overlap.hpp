@@ -9,7 +9,9 @@
 #include "engine/particles.hpp"
 #include "engine/wall_box.hpp"
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace pendular::loading {
 
@@ -26,6 +28,16 @@ struct LargestOverlap {
 /// The largest overlap in the state (pairs through the neighbour grid, O(N)). Requires
 /// finite positions and radii (see check_initial_state).
 LargestOverlap largest_overlap(const Particles& particles, const WallBox& walls);
+/// The same over the walls and the given pairs only (first[k], second[k]): a running
+/// simulation's neighbour list holds every pair that can touch, so no grid is built.
+LargestOverlap largest_overlap(const Particles& particles, const WallBox& walls,
+                               const std::vector<std::uint32_t>& first,
+                               const std::vector<std::uint32_t>& second);
+
+/// "lower x" ... "upper z" for the wall numbering of LargestOverlap::wall.
+const char* wall_name(int wall);
+/// "particles i and j overlap by D m, P% of the smaller radius" (or the sphere and its wall).
+std::string describe(const LargestOverlap& overlap);
 
 /// Empty if the state obeys the rule, else what is wrong: the particle (pair or wall),
 /// the quantity or the overlap, and what is allowed.

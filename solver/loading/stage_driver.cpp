@@ -1,4 +1,5 @@
 #include "loading/stage_driver.hpp"
+#include "loading/physical_checks.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -15,7 +16,11 @@ void StageDriver::begin(int index, const std::string& name) {
 bool StageDriver::advance() {
   if (step_limit_reached()) return false;
   sim_.step();
-  if (series_interval_ > 0 && sim_.step_count % series_interval_ == 0) sample();
+  ++steps_advanced_;
+  if (series_interval_ > 0 && sim_.step_count % series_interval_ == 0)
+    sample(); // checks too
+  else if (sim_.step_count % kCheckInterval == 0)
+    check_physical_state(sim_);
   return !step_limit_reached();
 }
 
@@ -41,6 +46,7 @@ Measurements StageDriver::measure() const {
 
 void StageDriver::sample() {
   if (observer_) observer_->sample(sim_, measure(), index_);
+  check_physical_state(sim_);
 }
 
 void StageDriver::snapshot(const std::string& label) {

@@ -1,7 +1,8 @@
 #pragma once
 // What every loading stage shares: the step loop with its global step limit, the strain
 // reference (the box at the start of the stage), periodic sampling for the series, the
-// progress report, and the wall servo. Each stage (generation.hpp, compaction.hpp, ...)
+// physical checks of the state (physical_checks.hpp), the progress report, and the wall
+// servo. Each stage (generation.hpp, compaction.hpp, ...)
 // is a function of a StageDriver and its own parameters.
 #include "engine/simulation.hpp"
 #include <array>
@@ -52,10 +53,15 @@ public:
   Simulation& sim() { return sim_; }
   /// Starts stage `index` called `name`: the strain reference becomes the current box.
   void begin(int index, const std::string& name);
-  /// One step, then a series sample every series_interval steps. False when the global
-  /// step limit (engine.max_steps) is reached: the stage must end at once.
+  /// One step, then a series sample every series_interval steps and the physical checks
+  /// every kCheckInterval steps (PhysicalFailure if one fails). False when the run's step
+  /// limit (engine.max_steps) is reached: the stage must end at once.
   bool advance();
-  bool step_limit_reached() const { return max_steps_ > 0 && sim_.step_count >= max_steps_; }
+  /// engine.max_steps counts the steps this driver advanced (the run's steps), not the
+  /// state's step number: a run from a saved state at step 23,700 still takes max_steps.
+  bool step_limit_reached() const { return max_steps_ > 0 && steps_advanced_ >= max_steps_; }
+  /// Records a series row, then checks the state (PhysicalFailure): the impossible row is
+  /// kept in the failed run's file as the evidence.
   void sample();
   void snapshot(const std::string& label);
   void progress(double fraction, const std::string& detail);
@@ -83,6 +89,7 @@ private:
   StageObserver* observer_;
   ProgressSink* progress_;
   std::int64_t max_steps_, series_interval_;
+  std::int64_t steps_advanced_ = 0;
   int index_ = 0;
   std::string name_;
   std::array<double, 3> reference_length_{};
