@@ -68,3 +68,21 @@ TEST(Restart, ContinuedRunEqualsUninterruptedRunBitwise) {
               1e-12 * whole.energy.slip_dissipation);
   EXPECT_GT(whole.energy.slip_dissipation, 0.0);
 }
+
+// engine.max_steps limits the steps of the run (of its StageDriver), not the state's step
+// number: a driver with a limit of 200 on a state already at step 3,000 advances 200
+// times, then refuses (before, it refused at once, the state being past 200).
+TEST(Restart, StepLimitCountsTheRunsStepsNotTheStateStepNumber) {
+  Simulation s = fresh();
+  const std::int64_t start = s.step_count;
+  ASSERT_GT(start, 200);
+  loading::StageDriver d(s, nullptr, nullptr, 200, 0);
+  d.begin(0, "continued");
+  int advanced = 0;
+  while (d.advance()) ++advanced;
+  EXPECT_EQ(advanced + 1, 200); // the 200th advance steps and reports the limit
+  EXPECT_EQ(s.step_count, start + 200);
+  EXPECT_TRUE(d.step_limit_reached());
+  EXPECT_FALSE(d.advance()); // and no step after it
+  EXPECT_EQ(s.step_count, start + 200);
+}

@@ -6,7 +6,8 @@ add_executable(pendular_stability_tests
   test_extreme_samples.cpp
   test_meniscus_at_rupture.cpp
   test_timestep_limit.cpp
-  test_initial_overlap.cpp)
+  test_initial_overlap.cpp
+  test_physical_checks.cpp)
 target_link_libraries(pendular_stability_tests PRIVATE pendular_solver GTest::gtest_main)
 target_compile_definitions(pendular_stability_tests PRIVATE PENDULAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Under ASan+UBSan (PENDULAR_SANITIZE, scripts/test-sanitizers.sh) the energy-balance runs
