@@ -25,20 +25,26 @@ LargestOverlap largest_overlap(const Particles& p, const WallBox& walls,
                                const std::vector<std::uint32_t>& second) {
   LargestOverlap worst;
   const std::size_t n = p.size();
-  // Walls: the infinite-radius limit, overlap relative to the sphere's radius.
-  for (std::size_t i = 0; i < n; ++i)
+  // Walls: the infinite-radius limit, overlap relative to the sphere's radius. (Compared
+  // as depth > worst·r, without a division per candidate: a running state is checked every
+  // hundred steps.)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = p.radius[i];
     for (int a = 0; a < 3; ++a) {
-      const double r = p.radius[i];
       const double lo = r - (p.position[i][a] - walls.lower[a]);
       const double hi = r - (walls.upper[a] - p.position[i][a]);
-      for (const auto& [depth, w] : {std::pair{lo, a}, std::pair{hi, a + 3}})
-        if (depth > 0 && depth / r > worst.relative) worst = {depth / r, depth, i, i, w};
+      if (lo > 0 && lo > worst.relative * r) worst = {lo / r, lo, i, i, a};
+      if (hi > 0 && hi > worst.relative * r) worst = {hi / r, hi, i, i, a + 3};
     }
+  }
   for (std::size_t k = 0; k < first.size(); ++k) {
     const std::size_t i = first[k], j = second[k];
-    const double depth = p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm();
-    const double rel = depth / std::min(p.radius[i], p.radius[j]);
-    if (depth > 0 && rel > worst.relative) worst = {rel, depth, i, j, -1};
+    const double contact = p.radius[i] + p.radius[j];
+    const double d2 = (p.position[j] - p.position[i]).squaredNorm();
+    if (!(d2 < contact * contact)) continue; // apart (the list holds pairs within its reach)
+    const double depth = contact - std::sqrt(d2);
+    const double r_min = std::min(p.radius[i], p.radius[j]);
+    if (depth > 0 && depth > worst.relative * r_min) worst = {depth / r_min, depth, i, j, -1};
   }
   return worst;
 }

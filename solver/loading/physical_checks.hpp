@@ -4,8 +4,8 @@
 // still be impossible: under stresses far beyond what the stiffness carries (σ/E of order
 // 1), spheres pass through each other and the walls cross the sample, and every
 // measurement afterwards is meaningless (negative porosities). The loading stages check
-// the state every kCheckInterval steps and at every series sample (StageDriver); the
-// limits and their reasons are in docs/physics.md, "Failure detection".
+// the state every kCheckInterval steps and at the first and last sample of every stage
+// (StageDriver); the limits and their reasons are in docs/physics.md, "Failure detection".
 #include "engine/simulation.hpp"
 #include "loading/initial_overlap.hpp"
 #include <cstdint>
@@ -28,9 +28,10 @@ inline constexpr double kMaxRunOverlap = 0.5;
 /// that: a wall stress above E needs overlaps beyond the limit, or a face area the walls
 /// no longer enclose.
 inline constexpr double kMaxWallStressPerYoung = 1.0;
-/// Steps between checks (besides every series sample): O(N + pairs) each, against the
-/// step's own O(N + pairs) work a hundred times over.
-inline constexpr std::int64_t kCheckInterval = 100;
+/// Steps between checks (besides the first and last sample of every stage). A check is
+/// O(N + pairs), a quarter of a step's time on 1,000 compacted spheres (docs/physics.md):
+/// every 1,000 steps it costs 0.03% of the run.
+inline constexpr std::int64_t kCheckInterval = 1000;
 
 /// A finite but physically impossible state: names the quantity, its value, the limit,
 /// the step and the particle, pair or wall.

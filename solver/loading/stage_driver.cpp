@@ -17,10 +17,8 @@ bool StageDriver::advance() {
   if (step_limit_reached()) return false;
   sim_.step();
   ++steps_advanced_;
-  if (series_interval_ > 0 && sim_.step_count % series_interval_ == 0)
-    sample(); // checks too
-  else if (sim_.step_count % kCheckInterval == 0)
-    check_physical_state(sim_);
+  if (series_interval_ > 0 && sim_.step_count % series_interval_ == 0) record();
+  if (sim_.step_count % kCheckInterval == 0) check_physical_state(sim_);
   return !step_limit_reached();
 }
 
@@ -44,8 +42,12 @@ Measurements StageDriver::measure() const {
   return m;
 }
 
-void StageDriver::sample() {
+void StageDriver::record() {
   if (observer_) observer_->sample(sim_, measure(), index_);
+}
+
+void StageDriver::sample() {
+  record();
   check_physical_state(sim_);
 }
 

@@ -53,15 +53,16 @@ public:
   Simulation& sim() { return sim_; }
   /// Starts stage `index` called `name`: the strain reference becomes the current box.
   void begin(int index, const std::string& name);
-  /// One step, then a series sample every series_interval steps and the physical checks
+  /// One step, then a series row every series_interval steps and the physical checks
   /// every kCheckInterval steps (PhysicalFailure if one fails). False when the run's step
   /// limit (engine.max_steps) is reached: the stage must end at once.
   bool advance();
   /// engine.max_steps counts the steps this driver advanced (the run's steps), not the
   /// state's step number: a run from a saved state at step 23,700 still takes max_steps.
   bool step_limit_reached() const { return max_steps_ > 0 && steps_advanced_ >= max_steps_; }
-  /// Records a series row, then checks the state (PhysicalFailure): the impossible row is
-  /// kept in the failed run's file as the evidence.
+  /// A series row where a stage asks for one (its first and last), then the physical
+  /// checks (PhysicalFailure), so that no stage ends on an unchecked state; the impossible
+  /// row is kept in the failed run's file as the evidence.
   void sample();
   void snapshot(const std::string& label);
   void progress(double fraction, const std::string& detail);
@@ -85,6 +86,7 @@ public:
               double unbalanced_threshold) const;
 
 private:
+  void record(); // a series row, unchecked
   Simulation& sim_;
   StageObserver* observer_;
   ProgressSink* progress_;

@@ -191,13 +191,13 @@ TEST(PhysicalChecks, CompactionFarBeyondTheStiffnessFailsOnTheOverlap) {
 }
 
 // E = 1 kPa (the smallest the scene accepts) under the tiny scene's 10 kPa: before, the
-// compaction ran for 90 s and failed as "not stable" with σ = 2.8e13 Pa. Now the first
-// check (step 100) stops it: in 100 of its long steps the walls have already crushed the
-// sample.
+// compaction ran 5,000,000 steps (minutes) and failed as "not stable" with σ = 5.9e13 Pa.
+// Now the first periodic check (step 1,000, a fraction of a second) stops it: with a time
+// step 220 times the default the walls have crushed the sample by then.
 TEST(PhysicalChecks, SoftMaterialFailsAtTheFirstCheck) {
   const RunResult r = run_tiny("soft", {"material.young_modulus=1e3"});
   EXPECT_EQ(r.rc, 1);
-  EXPECT_TRUE(contains(r.log, "FAILED: physically impossible state at step 100: porosity -"))
+  EXPECT_TRUE(contains(r.log, "FAILED: physically impossible state at step 1000: porosity -"))
       << r.log;
   EXPECT_LT(r.wall_seconds, 10.0);
 }
