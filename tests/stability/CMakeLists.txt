@@ -19,3 +19,8 @@ endif()
 gtest_discover_tests(pendular_stability_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT ${PENDULAR_STABILITY_TIMEOUT} LABELS stability
                                 ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME stability.impossible_run_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_impossible_run_cli.sh
+                 $<TARGET_FILE:pendular-solve> ${CMAKE_SOURCE_DIR})
+set_tests_properties(stability.impossible_run_cli PROPERTIES TIMEOUT 120 LABELS stability
+                     ENVIRONMENT OMP_NUM_THREADS=1)
