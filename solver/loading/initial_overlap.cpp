@@ -26,8 +26,8 @@ LargestOverlap largest_overlap(const Particles& p, const WallBox& walls,
   LargestOverlap worst;
   const std::size_t n = p.size();
   // Walls: the infinite-radius limit, overlap relative to the sphere's radius. (Compared
-  // as depth > worst·r, without a division per candidate: a running state is checked every
-  // hundred steps.)
+  // as depth > worst·r, without a division per candidate: the periodic checks of a running
+  // state use this too, physical_checks.hpp.)
   for (std::size_t i = 0; i < n; ++i) {
     const double r = p.radius[i];
     for (int a = 0; a < 3; ++a) {

@@ -23,8 +23,8 @@ namespace pendular::loading {
 inline constexpr double kMaxRunOverlap = 0.5;
 /// Largest normal stress on any wall, as a multiple of the Young modulus E. Equal spheres
 /// of radius R at the overlap limit f·R push a wall with Kw·f·R = 2E·f·R² each; at most
-/// 0.907/(π·R²·(1 − f/2)²) of them fit on a unit area (hexagonal, centres at least the
-/// overlap limit apart), so σ ≤ 0.577·f·E/(1 − f/2)² = 0.51·E (f = 0.5). The limit is twice
+/// 0.907/(π·R²·(1 − f/2)²) of them fit on a unit area (hexagonal, centres at least
+/// (2 − f)·R apart), so σ ≤ 0.577·f·E/(1 − f/2)² = 0.51·E (f = 0.5). The limit is twice
 /// that: a wall stress above E needs overlaps beyond the limit, or a face area the walls
 /// no longer enclose.
 inline constexpr double kMaxWallStressPerYoung = 1.0;

@@ -1,9 +1,9 @@
 #pragma once
-// What every loading stage shares: the step loop with its global step limit, the strain
+// What every loading stage shares: the step loop with the run's step limit, the strain
 // reference (the box at the start of the stage), periodic sampling for the series, the
 // physical checks of the state (physical_checks.hpp), the progress report, and the wall
-// servo. Each stage (generation.hpp, compaction.hpp, ...)
-// is a function of a StageDriver and its own parameters.
+// servo. Each stage (generation.hpp, compaction.hpp, ...) is a function of a StageDriver
+// and its own parameters.
 #include "engine/simulation.hpp"
 #include <array>
 #include <cstdint>
