@@ -7,11 +7,12 @@
 
 namespace pendular::loading {
 
-namespace {
 const char* wall_name(int w) {
   static const char* names[] = {"lower x", "lower y", "lower z", "upper x", "upper y", "upper z"};
   return names[w];
 }
+
+namespace {
 std::string fmt(const char* f, double a) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, a);
@@ -19,29 +20,41 @@ std::string fmt(const char* f, double a) {
 }
 } // namespace
 
-LargestOverlap largest_overlap(const Particles& p, const WallBox& walls) {
+LargestOverlap largest_overlap(const Particles& p, const WallBox& walls,
+                               const std::vector<std::uint32_t>& first,
+                               const std::vector<std::uint32_t>& second) {
   LargestOverlap worst;
   const std::size_t n = p.size();
-  // Walls: the infinite-radius limit, overlap relative to the sphere's radius.
-  for (std::size_t i = 0; i < n; ++i)
+  // Walls: the infinite-radius limit, overlap relative to the sphere's radius. (Compared
+  // as depth > worst·r, without a division per candidate: the periodic checks of a running
+  // state use this too, physical_checks.hpp.)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = p.radius[i];
     for (int a = 0; a < 3; ++a) {
-      const double r = p.radius[i];
       const double lo = r - (p.position[i][a] - walls.lower[a]);
       const double hi = r - (walls.upper[a] - p.position[i][a]);
-      for (const auto& [depth, w] : {std::pair{lo, a}, std::pair{hi, a + 3}})
-        if (depth > 0 && depth / r > worst.relative) worst = {depth / r, depth, i, i, w};
+      if (lo > 0 && lo > worst.relative * r) worst = {lo / r, lo, i, i, a};
+      if (hi > 0 && hi > worst.relative * r) worst = {hi / r, hi, i, i, a + 3};
     }
+  }
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    const std::size_t i = first[k], j = second[k];
+    const double contact = p.radius[i] + p.radius[j];
+    const double d2 = (p.position[j] - p.position[i]).squaredNorm();
+    if (!(d2 < contact * contact)) continue; // apart (the list holds pairs within its reach)
+    const double depth = contact - std::sqrt(d2);
+    const double r_min = std::min(p.radius[i], p.radius[j]);
+    if (depth > 0 && depth > worst.relative * r_min) worst = {depth / r_min, depth, i, j, -1};
+  }
+  return worst;
+}
+
+LargestOverlap largest_overlap(const Particles& p, const WallBox& walls) {
   // Pairs: candidates closer than contact (no reach, no skin), then the exact overlap.
   NeighbourGrid grid(0.0, 0.0);
   std::vector<std::uint32_t> first, second;
   grid.build(p, first, second);
-  for (std::size_t k = 0; k < first.size(); ++k) {
-    const std::size_t i = first[k], j = second[k];
-    const double depth = p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm();
-    const double rel = depth / std::min(p.radius[i], p.radius[j]);
-    if (depth > 0 && rel > worst.relative) worst = {rel, depth, i, j, -1};
-  }
-  return worst;
+  return largest_overlap(p, walls, first, second);
 }
 
 std::string check_initial_state(const Particles& p, const WallBox& walls) {
@@ -67,15 +80,16 @@ std::string check_initial_state(const Particles& p, const WallBox& walls) {
   }
   const LargestOverlap w = largest_overlap(p, walls);
   if (w.relative <= kMaxInitialOverlap) return "";
-  const std::string allowed = ": allowed: overlaps up to " + fmt("%g", 100 * kMaxInitialOverlap) +
-                              "% (docs/physics.md, \"Initial overlaps\")";
+  return describe(w) + ": allowed: overlaps up to " + fmt("%g", 100 * kMaxInitialOverlap) +
+         "% (docs/physics.md, \"Initial overlaps\")";
+}
+
+std::string describe(const LargestOverlap& w) {
   if (w.wall >= 0)
     return "particle " + std::to_string(w.i) + " overlaps the " + wall_name(w.wall) + " wall by " +
-           fmt("%.3g", w.depth) + " m, " + fmt("%.3g", 100 * w.relative) + "% of its radius" +
-           allowed;
+           fmt("%.3g", w.depth) + " m, " + fmt("%.3g", 100 * w.relative) + "% of its radius";
   return "particles " + std::to_string(w.i) + " and " + std::to_string(w.j) + " overlap by " +
-         fmt("%.3g", w.depth) + " m, " + fmt("%.3g", 100 * w.relative) + "% of the smaller radius" +
-         allowed;
+         fmt("%.3g", w.depth) + " m, " + fmt("%.3g", 100 * w.relative) + "% of the smaller radius";
 }
 
 } // namespace pendular::loading

@@ -1,4 +1,5 @@
 #include "loading/stage_driver.hpp"
+#include "loading/physical_checks.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -15,7 +16,9 @@ void StageDriver::begin(int index, const std::string& name) {
 bool StageDriver::advance() {
   if (step_limit_reached()) return false;
   sim_.step();
-  if (series_interval_ > 0 && sim_.step_count % series_interval_ == 0) sample();
+  ++steps_advanced_;
+  if (series_interval_ > 0 && sim_.step_count % series_interval_ == 0) record();
+  if (sim_.step_count % kCheckInterval == 0) check_physical_state(sim_);
   return !step_limit_reached();
 }
 
@@ -39,8 +42,13 @@ Measurements StageDriver::measure() const {
   return m;
 }
 
-void StageDriver::sample() {
+void StageDriver::record() {
   if (observer_) observer_->sample(sim_, measure(), index_);
+}
+
+void StageDriver::sample() {
+  record();
+  check_physical_state(sim_);
 }
 
 void StageDriver::snapshot(const std::string& label) {

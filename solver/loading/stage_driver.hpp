@@ -1,8 +1,9 @@
 #pragma once
-// What every loading stage shares: the step loop with its global step limit, the strain
+// What every loading stage shares: the step loop with the run's step limit, the strain
 // reference (the box at the start of the stage), periodic sampling for the series, the
-// progress report, and the wall servo. Each stage (generation.hpp, compaction.hpp, ...)
-// is a function of a StageDriver and its own parameters.
+// physical checks of the state (physical_checks.hpp), the progress report, and the wall
+// servo. Each stage (generation.hpp, compaction.hpp, ...) is a function of a StageDriver
+// and its own parameters.
 #include "engine/simulation.hpp"
 #include <array>
 #include <cstdint>
@@ -52,10 +53,16 @@ public:
   Simulation& sim() { return sim_; }
   /// Starts stage `index` called `name`: the strain reference becomes the current box.
   void begin(int index, const std::string& name);
-  /// One step, then a series sample every series_interval steps. False when the global
-  /// step limit (engine.max_steps) is reached: the stage must end at once.
+  /// One step, then a series row every series_interval steps and the physical checks
+  /// every kCheckInterval steps (PhysicalFailure if one fails). False when the run's step
+  /// limit (engine.max_steps) is reached: the stage must end at once.
   bool advance();
-  bool step_limit_reached() const { return max_steps_ > 0 && sim_.step_count >= max_steps_; }
+  /// engine.max_steps counts the steps this driver advanced (the run's steps), not the
+  /// state's step number: a run from a saved state at step 23,700 still takes max_steps.
+  bool step_limit_reached() const { return max_steps_ > 0 && steps_advanced_ >= max_steps_; }
+  /// A series row where a stage asks for one (its first and last), then the physical
+  /// checks (PhysicalFailure), so that no stage ends on an unchecked state; the impossible
+  /// row is kept in the failed run's file as the evidence.
   void sample();
   void snapshot(const std::string& label);
   void progress(double fraction, const std::string& detail);
@@ -79,10 +86,12 @@ public:
               double unbalanced_threshold) const;
 
 private:
+  void record(); // a series row, unchecked
   Simulation& sim_;
   StageObserver* observer_;
   ProgressSink* progress_;
   std::int64_t max_steps_, series_interval_;
+  std::int64_t steps_advanced_ = 0;
   int index_ = 0;
   std::string name_;
   std::array<double, 3> reference_length_{};
