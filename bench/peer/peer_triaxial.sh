@@ -83,8 +83,12 @@ g = h5py.File(sys.argv[1], "r")["state"]
 print(g["radius"].shape[0], int(g.attrs["step"]), repr(float(g.attrs["timestep"])))' "$state") \
     || die "cannot read /state (radius, step, timestep) from $state"
 [ -n "${N:-}" ] || die "cannot read /state (radius, step, timestep) from $state"
-# engine.max_steps is an absolute step number and a restart carries the state's step over
-max_steps=$((step0 + steps))
+# engine.max_steps counts the run's own steps. A BASELINE build from before that (its
+# max_steps was the absolute step number, which a restart carries over) needs the state's
+# step added: BASELINE_MAX_STEPS, by default state step + steps; set it to the plain
+# step count for a newer baseline.
+BASELINE_MAX_STEPS=${BASELINE_MAX_STEPS:-$((step0 + steps))}
+[[ "$BASELINE_MAX_STEPS" =~ ^[0-9]+$ ]] || die "BASELINE_MAX_STEPS='$BASELINE_MAX_STEPS': allowed: a whole number of steps"
 # YADE uses the time step pendular used (run.h5 /timestep, read after each pendular run);
 # until then (or without pendular) the state's.
 export PEER_DT=${PEER_DT:-$state_dt}
@@ -153,7 +157,7 @@ run_pendular() { # threads round [executable label]
     local out=$work/${label}_t$1_r$2
     mkdir -p "$out"
     if ! measured "$out.log" "$bin" run "$SCENE" --from "$state" --out "$out" --threads "$t" --quiet \
-            --set engine.max_steps="$max_steps"; then
+            --set engine.max_steps="$([ "$bin" = "$solver" ] && echo "$steps" || echo "$BASELINE_MAX_STEPS")"; then
         echo "peer_triaxial: $label failed (threads=$t round=$r); log:" >&2
         tail -n 20 "$out.log" >&2
         failed=1; return

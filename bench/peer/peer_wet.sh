@@ -98,7 +98,12 @@ if "meniscus" not in g or "suction" not in g.attrs:
 print(g["radius"].shape[0], int(g.attrs["step"]), repr(float(g.attrs["timestep"])), repr(float(g.attrs["suction"])))' "$state") \
     || die "cannot read a wet /state (radius, step, timestep, suction, meniscus) from $state"
 [ -n "${N:-}" ] || die "cannot read /state from $state"
-max_steps=$((step0 + steps))
+# engine.max_steps counts the run's own steps. A BASELINE build from before that (its
+# max_steps was the absolute step number, which a restart carries over) needs the state's
+# step added: BASELINE_MAX_STEPS, by default state step + steps; set it to the plain
+# step count for a newer baseline.
+BASELINE_MAX_STEPS=${BASELINE_MAX_STEPS:-$((step0 + steps))}
+[[ "$BASELINE_MAX_STEPS" =~ ^[0-9]+$ ]] || die "BASELINE_MAX_STEPS='$BASELINE_MAX_STEPS': allowed: a whole number of steps"
 export PEER_DT=${PEER_DT:-$state_dt}
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/peer_wet.XXXXXX") || die "mktemp failed"
@@ -152,7 +157,7 @@ run_pendular() { # threads round [executable label]
     local out=$work/${label}_t$1_r$2
     mkdir -p "$out"
     if ! measured "$out.log" nice -n "$NICE" "$bin" run "$SCENE" --from "$state" --out "$out" --threads "$t" --quiet \
-            --set engine.max_steps="$max_steps" --set capillary.suction="$suction" \
+            --set engine.max_steps="$([ "$bin" = "$solver" ] && echo "$steps" || echo "$BASELINE_MAX_STEPS")" --set capillary.suction="$suction" \
             --set capillary.surface_tension="$scene_gamma"; then
         echo "peer_wet: $label failed (threads=$t round=$r); log:" >&2
         tail -n 20 "$out.log" >&2
