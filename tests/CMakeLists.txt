@@ -15,6 +15,7 @@ add_executable(pendular_unit_tests
   unit/test_timestep.cpp
   unit/test_neighbour_grid.cpp
   unit/test_scene.cpp
+  unit/test_state_load.cpp
   unit/test_runfile.cpp)
 target_link_libraries(pendular_unit_tests PRIVATE pendular_solver GTest::gtest_main)
 # One OpenMP thread per test process unless a test sets its own (ctest -j runs several

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -27,6 +28,7 @@ struct KeySpec {
   bool min_open = false, max_open = false;
   std::vector<std::string> choices = {};
   const char* doc = "";
+  bool file_name = false; // a name of a file the run writes in its --out folder
 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -415,14 +417,15 @@ const std::vector<KeySpec>& key_table() {
        "write vtk/*.vtp and run.pvd"},
       {"output.state_file",
        Type::String,
-       "path",
+       "name",
        R"("state.h5")",
        -kInf,
        kInf,
        false,
        false,
        {},
-       "save_state target, relative to --out"},
+       "save_state target: a file in the --out folder",
+       true},
   };
   return keys;
 }
@@ -457,7 +460,33 @@ std::string format_number(double v) {
   return std::string(buf, end);
 }
 
+// What a file-name key allows. The run writes run.h5, run.failed.h5, run.pvd, run.log,
+// .run.lock and vtk/ in its --out folder, each through a temporary NAME.part; an output
+// name is joined to that folder, so it may neither leave it nor take one of those names.
+constexpr const char* kFileNameRule =
+    "a file name inside --out: at most 255 bytes, no '/' or control characters, not '.' or "
+    "'..', not ending in '.part', not 'vtk' and not starting with 'run.' or '.run.' (the run's "
+    "own run.h5, run.failed.h5, run.pvd, run.log, .run.lock)";
+
+/// Why `name` is not allowed by kFileNameRule, or "" if it is.
+std::string file_name_problem(const std::string& name) {
+  const auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
+  const auto ends = [&](const std::string& x) {
+    return name.size() >= x.size() && name.compare(name.size() - x.size(), x.size(), x) == 0;
+  };
+  if (name.size() > 255) return "longer than 255 bytes";
+  if (name == "." || name == "..") return "a folder, not a file name";
+  if (name.find('/') != std::string::npos) return "a path, not a file name";
+  if (std::any_of(name.begin(), name.end(),
+                  [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+    return "contains a control character";
+  if (name == "vtk" || starts("run.") || starts(".run.")) return "a name of the run's own files";
+  if (ends(".part")) return "a temporary name";
+  return "";
+}
+
 std::string range_text(const KeySpec& k) {
+  if (k.file_name) return kFileNameRule;
   std::ostringstream s;
   if (!k.choices.empty()) {
     s << "one of {";
@@ -593,6 +622,9 @@ Value convert(const std::string& where, const KeySpec& k, const std::string& sho
     refuse(where, k, shown);
   case Type::String:
     if (text.empty()) refuse(where, k, shown, "empty");
+    if (k.file_name)
+      if (const std::string why = file_name_problem(text); !why.empty())
+        refuse(where, k, shown, why);
     if (!k.choices.empty() &&
         std::find(k.choices.begin(), k.choices.end(), text) == k.choices.end())
       refuse(where, k, shown);
@@ -923,6 +955,27 @@ std::string to_toml(const KeySpec& k, const Value& v) {
 
 } // namespace
 
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const unsigned char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c == 0x7f) {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += char(c);
+    }
+  }
+  return out;
+}
+
 Scene parse_scene(const std::string& toml_text, const std::string& origin,
                   const std::vector<std::string>& overrides) {
   std::set<std::string> seen; // sections present
@@ -941,6 +994,10 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
     where[item.name] = at;
     given.insert(item.name);
   }
+  // A key given again through --set replaces the earlier value (campaigns compose groups of
+  // overrides: a base group, then a knob that changes one of its keys); the effective
+  // scene says so.
+  std::map<std::string, int> set_count;
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0 || trim(o.substr(0, eq)).empty())
@@ -950,6 +1007,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
     const KeySpec* k = find_key(name);
     if (!k) unknown_key("--set", name, value);
     values[name] = convert_override(*k, value);
+    ++set_count[name];
     where[name] = "--set";
     given.insert(name);
   }
@@ -1050,6 +1108,10 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
   // The effective scene, every key explicit, in table order.
   std::ostringstream text;
   text << "# effective scene (" << origin << (overrides.empty() ? "" : " + overrides") << ")\n";
+  for (const auto& [name, times] : set_count)
+    if (times > 1)
+      text << "# --set " << name << " given " << times << " times: the last ("
+           << to_toml(*find_key(name), values.at(name)) << ") is used\n";
   std::string section;
   for (const KeySpec& k : key_table()) {
     const std::string full = k.name;
@@ -1067,11 +1129,29 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  // A directory opens as a stream that reads nothing (an empty scene that would run), and a
+  // device may read without end: only regular files and pipes (a scene made by a command)
+  // are read, and at most kMaxSceneBytes of them.
+  const std::string allowed = "allowed: a scene file (TOML) of at most " +
+                              std::to_string(kMaxSceneBytes) + " bytes (1 MiB)";
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status))
+    throw SceneError("scene file '" + path + "' is a directory: " + allowed);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_fifo(status))
+    throw SceneError("scene file '" + path + "' is not a regular file (a device or a socket): " +
+                     allowed);
   std::ifstream f(path, std::ios::binary);
   if (!f) throw SceneError("scene file '" + path + "' cannot be read");
-  std::ostringstream buf;
-  buf << f.rdbuf();
-  return parse_scene(buf.str(), path, overrides);
+  std::string text(kMaxSceneBytes + 1, '\0');
+  f.read(text.data(), std::streamsize(text.size()));
+  if (f.bad()) throw SceneError("scene file '" + path + "' cannot be read");
+  text.resize(std::size_t(f.gcount()));
+  if (text.size() > kMaxSceneBytes)
+    throw SceneError("scene file '" + path + "' is larger than " +
+                     std::to_string(kMaxSceneBytes) + " bytes: " + allowed);
+  return parse_scene(text, path, overrides);
 }
 
 std::string scene_keys_markdown() {

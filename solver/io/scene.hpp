@@ -8,13 +8,19 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pendular::io {
 
-/// Invalid scene input: names the key, the value given and what is allowed.
+/// `text` with control characters and NULs shown as escapes (\n, \t, \r, \xNN), so that a
+/// message quoting user input is one printable line; other bytes (UTF-8) are kept.
+std::string printable(std::string_view text);
+
+/// Invalid scene input: names the key, the value given and what is allowed. The message is
+/// made printable (it quotes what the user wrote).
 struct SceneError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit SceneError(const std::string& message) : std::runtime_error(printable(message)) {}
 };
 
 struct Scene {
@@ -76,7 +82,13 @@ struct Scene {
 /// Parses TOML text (with a name for messages) and applies overrides, then validates.
 Scene parse_scene(const std::string& toml_text, const std::string& origin,
                   const std::vector<std::string>& overrides = {});
+/// Reads the scene file at `path` (a regular file or a pipe of at most kMaxSceneBytes) and
+/// parses it as parse_scene does.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The largest scene file read: a scene is a few kB; this bounds what a wrong path (a
+/// device, a log) costs before it is refused.
+inline constexpr std::size_t kMaxSceneBytes = 1 << 20;
 
 /// The key reference as a Markdown table (docs/scenes.md).
 std::string scene_keys_markdown();

@@ -1,4 +1,5 @@
 #include "io/state_file.hpp"
+#include "io/scene.hpp"
 #include "io/vector_rows.hpp"
 #include "runfile/h5file.hpp"
 #include <filesystem>
@@ -72,45 +73,83 @@ bool state_is_wet(const std::string& path) {
   return h5::exists(f.id(), "/state/meniscus");
 }
 
+namespace {
+// A state is read only whole: every dataset must have the shape that the particle count
+// (radius) or the contact count (contact_pair) gives it, since the engine indexes them by
+// those counts (a short dataset would be read past its end, an empty one would silently
+// drop the history it holds).
+std::string shape_text(const std::vector<hsize_t>& dims) {
+  std::string t = "[";
+  for (std::size_t i = 0; i < dims.size(); ++i) t += (i ? ", " : "") + std::to_string(dims[i]);
+  return t + "]";
+}
+
+/// Refuses the file unless dataset `name` has the shape `want`; `counted` says where its rows
+/// come from, for the message.
+void require_shape(const std::string& path, const std::string& name,
+                   const std::vector<hsize_t>& dims, const std::vector<hsize_t>& want,
+                   const std::string& counted) {
+  if (dims != want)
+    throw h5::Error("'" + printable(path) + "': dataset /state/" + name + " has shape " +
+                    shape_text(dims) + " but must be " + shape_text(want) + " (" + counted +
+                    "): not a complete state");
+}
+
+std::vector<double> read_shaped(hid_t s, const std::string& path, const std::string& name,
+                                const std::vector<hsize_t>& want, const std::string& counted) {
+  std::vector<hsize_t> dims;
+  auto v = h5::read_doubles(s, name, &dims);
+  require_shape(path, name, dims, want, counted);
+  return v;
+}
+} // namespace
+
 void load_state(Simulation& sim, const std::string& path) {
   h5::File f = h5::File::open_read(path);
+  const std::string shown = "'" + printable(path) + "'";
   if (!h5::exists(f.id(), "/state"))
-    throw h5::Error("'" + path + "' is not a pendular state file (no /state group)");
+    throw h5::Error(shown + " is not a pendular state file (no /state group)");
   h5::Handle g = h5::group(f.id(), "/state", false);
   const hid_t s = g.get();
   const std::int64_t version = h5::read_attr_int(s, "format_version");
   if (version != kStateFormatVersion)
-    throw h5::Error("'" + path + "' has state format_version " + std::to_string(version) +
+    throw h5::Error(shown + " has state format_version " + std::to_string(version) +
                     "; this build reads " + std::to_string(kStateFormatVersion));
+  // The particle count is the length of radius; every per-particle dataset follows it.
+  std::vector<hsize_t> radius_dims;
+  const std::vector<double> radius = h5::read_doubles(s, "radius", &radius_dims);
+  if (radius_dims.size() != 1 || radius.empty())
+    throw h5::Error(shown + ": dataset /state/radius has shape " + shape_text(radius_dims) +
+                    " but must be [N] with N ≥ 1 particles: not a complete state");
+  const hsize_t n = radius.size();
+  const std::string per_particle = std::to_string(n) + " particles (radius)";
+  const std::string per_box = "one value per axis";
   Particles& P = sim.particles;
   P = Particles{};
-  P.position = from_rows<PaddedVec3>(h5::read_doubles(s, "position"));
-  P.velocity = from_rows<PaddedVec3>(h5::read_doubles(s, "velocity"));
-  P.angular_velocity = from_rows<PaddedVec3>(h5::read_doubles(s, "angular_velocity"));
-  P.radius = h5::read_doubles(s, "radius");
-  P.mass = h5::read_doubles(s, "mass");
-  const std::size_t n = P.radius.size();
-  if (P.position.size() != n || P.mass.size() != n || P.velocity.size() != n)
-    throw h5::Error("'" + path + "': particle datasets have inconsistent lengths");
+  P.position = from_rows<PaddedVec3>(read_shaped(s, path, "position", {n, 3}, per_particle));
+  P.velocity = from_rows<PaddedVec3>(read_shaped(s, path, "velocity", {n, 3}, per_particle));
+  P.angular_velocity =
+      from_rows<PaddedVec3>(read_shaped(s, path, "angular_velocity", {n, 3}, per_particle));
+  P.radius = radius;
+  P.mass = read_shaped(s, path, "mass", {n}, per_particle);
   P.inertia.resize(n);
   for (std::size_t i = 0; i < n; ++i) P.inertia[i] = 0.4 * P.mass[i] * P.radius[i] * P.radius[i];
   P.force.assign(n, Vec3::Zero());
   P.torque.assign(n, Vec3::Zero());
-  const auto lo = h5::read_doubles(s, "box_min"), hi = h5::read_doubles(s, "box_max");
+  const auto lo = read_shaped(s, path, "box_min", {3}, per_box),
+             hi = read_shaped(s, path, "box_max", {3}, per_box);
+  const auto flo = read_shaped(s, path, "wall_force_min", {3}, per_box),
+             fhi = read_shaped(s, path, "wall_force_max", {3}, per_box);
+  const auto klo = read_shaped(s, path, "wall_stiffness_min", {3}, per_box),
+             khi = read_shaped(s, path, "wall_stiffness_max", {3}, per_box);
   sim.walls = WallBox{};
   for (int a = 0; a < 3; ++a) {
-    sim.walls.lower[a] = lo.at(a);
-    sim.walls.upper[a] = hi.at(a);
-  }
-  const auto flo = h5::read_doubles(s, "wall_force_min"),
-             fhi = h5::read_doubles(s, "wall_force_max");
-  const auto klo = h5::read_doubles(s, "wall_stiffness_min"),
-             khi = h5::read_doubles(s, "wall_stiffness_max");
-  for (int a = 0; a < 3; ++a) {
-    sim.walls.lower_force[a] = flo.at(a);
-    sim.walls.upper_force[a] = fhi.at(a);
-    sim.walls.lower_stiffness[a] = klo.at(a);
-    sim.walls.upper_stiffness[a] = khi.at(a);
+    sim.walls.lower[a] = lo[a];
+    sim.walls.upper[a] = hi[a];
+    sim.walls.lower_force[a] = flo[a];
+    sim.walls.upper_force[a] = fhi[a];
+    sim.walls.lower_stiffness[a] = klo[a];
+    sim.walls.upper_stiffness[a] = khi[a];
   }
   sim.step_count = h5::read_attr_int(s, "step");
   sim.time = h5::read_attr_double(s, "time");
@@ -126,28 +165,39 @@ void load_state(Simulation& sim, const std::string& path) {
   // the candidate list may differ from the uninterrupted run's; forces do not, because
   // both lists contain every touching pair, histories are carried over by pair, and
   // per-particle sums run over touching pairs in (first, second) order in both.
-  const auto pairs = h5::read_ints(s, "contact_pair");
-  const auto shear = from_rows(h5::read_doubles(s, "tangential_force"));
-  std::vector<std::uint32_t> first(pairs.size() / 2), second(pairs.size() / 2);
-  for (std::size_t k = 0; k < first.size(); ++k) {
-    first[k] = std::uint32_t(pairs[2 * k]);
-    second[k] = std::uint32_t(pairs[2 * k + 1]);
-    if (first[k] >= n || second[k] >= n || first[k] >= second[k])
-      throw h5::Error("'" + path + "': contact_pair row " + std::to_string(k) +
-                      " is not a valid pair");
+  // The contact count is the rows of contact_pair; the history datasets follow it.
+  std::vector<hsize_t> pair_dims;
+  const auto pairs = h5::read_ints(s, "contact_pair", &pair_dims);
+  if (pair_dims.size() != 2 || pair_dims[1] != 2)
+    throw h5::Error(shown + ": dataset /state/contact_pair has shape " + shape_text(pair_dims) +
+                    " but must be [M, 2] (one row a contact): not a complete state");
+  const hsize_t m = pair_dims[0];
+  const std::string per_contact = std::to_string(m) + " contacts (contact_pair)";
+  const auto shear = from_rows(read_shaped(s, path, "tangential_force", {m, 3}, per_contact));
+  std::vector<double> normal = read_shaped(s, path, "contact_normal_force", {m}, per_contact);
+  // The store keeps pairs sorted by (first, second), each once (it merges lists in order).
+  std::vector<std::uint32_t> first(m), second(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::int64_t i = pairs[2 * k], j = pairs[2 * k + 1];
+    const bool after_previous =
+        k == 0 || i > first[k - 1] || (i == first[k - 1] && j > second[k - 1]);
+    if (i < 0 || i >= j || j >= std::int64_t(n) || !after_previous)
+      throw h5::Error(shown + ": contact_pair row " + std::to_string(k) + " (" +
+                      std::to_string(i) + ", " + std::to_string(j) +
+                      ") is not a valid pair: allowed: 0 ≤ first < second < " + std::to_string(n) +
+                      ", rows in increasing (first, second) order, each pair once");
+    first[k] = std::uint32_t(i);
+    second[k] = std::uint32_t(j);
   }
   sim.contacts = ContactStore{};
   sim.contacts.replace_pairs(std::move(first), std::move(second), n);
   sim.grid.invalidate(); // the next step rebuilds the list at the loaded positions
-  for (std::size_t k = 0; k < shear.size() && k < sim.contacts.size(); ++k)
-    sim.contacts.friction[k].shear_force = shear[k];
-  sim.contacts.normal_force = h5::read_doubles(s, "contact_normal_force");
-  sim.contacts.normal_force.resize(sim.contacts.size(), 0.0);
+  for (std::size_t k = 0; k < m; ++k) sim.contacts.friction[k].shear_force = shear[k];
+  sim.contacts.normal_force = std::move(normal);
   if (h5::exists(s, "meniscus")) {
-    const auto flags = h5::read_ints(s, "meniscus");
-    if (flags.size() != sim.contacts.size())
-      throw h5::Error("'" + path + "': meniscus has " + std::to_string(flags.size()) +
-                      " entries for " + std::to_string(sim.contacts.size()) + " pairs");
+    std::vector<hsize_t> dims;
+    const auto flags = h5::read_ints(s, "meniscus", &dims);
+    require_shape(path, "meniscus", dims, {m}, per_contact);
     sim.contacts.meniscus.assign(flags.begin(), flags.end());
     sim.contacts.menisci_enabled = true;
   }

@@ -79,3 +79,59 @@ TEST(Scene, RefusesDuplicatesAndInconsistentRadii) {
   EXPECT_NE(error_of("", {"particles.count"}).find("section.key=value"), std::string::npos);
   EXPECT_NE(error_of("", {"nosuch.key=1"}).find("nosuch.key"), std::string::npos);
 }
+
+// output.state_file is a name inside --out: the run joins it to the output folder, so a
+// separator, '..', an absolute path or a name of the run's own files would write outside the
+// folder or over the run's results.
+TEST(Scene, StateFileIsANameInsideTheOutputFolder) {
+  for (const std::string bad : {"../victim.txt", "/tmp/victim.h5", "sub/state.h5", "..", ".",
+                                "run.h5", "run.h5.part", "run.failed.h5", "run.pvd", "run.log",
+                                ".run.lock", "vtk", "state.h5.part", "run.anything"}) {
+    const auto e = error_of("", {"output.state_file=" + bad});
+    EXPECT_NE(e.find("output.state_file"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find("'" + bad + "'"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find("a file name inside --out"), std::string::npos) << bad << ": " << e;
+  }
+  // The same rule for the scene file's value, and for an empty or over-long name.
+  EXPECT_NE(error_of("[output]\nstate_file = \"../x.h5\"\n").find("output.state_file"),
+            std::string::npos);
+  EXPECT_NE(error_of("[output]\nstate_file = \"\"\n").find("output.state_file"),
+            std::string::npos);
+  EXPECT_NE(error_of("", {"output.state_file=" + std::string(256, 'a')}).find("255"),
+            std::string::npos);
+  // Names are accepted as they are (campaigns name samples freely).
+  EXPECT_EQ(parse_scene("", "t", {"output.state_file=sample-N500 seed 2.h5"}).output.state_file,
+            "sample-N500 seed 2.h5");
+  EXPECT_EQ(parse_scene("[output]\nstate_file = \"..state.h5\"\n", "t").output.state_file,
+            "..state.h5");
+}
+
+// Messages quote what the user wrote; control characters and NULs are shown escaped so the
+// message is one printable line (a NUL would otherwise end what() early).
+TEST(Scene, MessagesShowControlCharactersEscaped) {
+  const std::string nul_text = std::string("[particles]\ncount = 5") + '\0' + "x\n";
+  const auto e = error_of(nul_text);
+  EXPECT_NE(e.find("particles.count"), std::string::npos) << e;
+  EXPECT_NE(e.find("5\\x00x"), std::string::npos) << e;
+  const auto esc = error_of("[particles]\ncount = 1\x1b[2J\n");
+  EXPECT_NE(esc.find("1\\x1b[2J"), std::string::npos) << esc;
+  EXPECT_EQ(esc.find('\x1b'), std::string::npos) << esc;
+  const auto nl = error_of("[capillary]\nbranch = \"wet\\nting\"\n");
+  EXPECT_NE(nl.find("wet\\nting"), std::string::npos) << nl;
+  EXPECT_EQ(nl.find('\n'), std::string::npos) << nl;
+  const auto set = error_of("", {"capillary.model=ex\tact\r"});
+  EXPECT_NE(set.find("ex\\tact"), std::string::npos) << set;
+  EXPECT_EQ(printable(std::string("a\0b\x7f\xc3\xa9", 6)), "a\\x00b\\x7f\xc3\xa9"); // UTF-8 kept
+}
+
+// A key given more than once through --set: campaigns compose override groups (a base
+// group, then a knob that replaces one of its keys), so the last value wins; the effective
+// scene records the replacement so that the run file shows it.
+TEST(Scene, RepeatedSetLastOneWinsAndIsRecorded) {
+  const Scene s = parse_scene("", "t", {"engine.damping=0.1", "engine.damping=0.3"});
+  EXPECT_EQ(s.engine.damping, 0.3);
+  EXPECT_NE(s.text.find("# --set engine.damping given 2 times: the last (0.3) is used"),
+            std::string::npos)
+      << s.text;
+  EXPECT_EQ(parse_scene("", "t", {"engine.damping=0.1"}).text.find("given"), std::string::npos);
+}
