@@ -477,8 +477,7 @@ std::string file_name_problem(const std::string& name) {
   if (name.size() > 255) return "longer than 255 bytes";
   if (name == "." || name == "..") return "a folder, not a file name";
   if (name.find('/') != std::string::npos) return "a path, not a file name";
-  if (std::any_of(name.begin(), name.end(),
-                  [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+  if (std::any_of(name.begin(), name.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
     return "contains a control character";
   if (name == "vtk" || starts("run.") || starts(".run.")) return "a name of the run's own files";
   if (ends(".part")) return "a temporary name";
@@ -1140,8 +1139,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     throw SceneError("scene file '" + path + "' is a directory: " + allowed);
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
       !std::filesystem::is_fifo(status))
-    throw SceneError("scene file '" + path + "' is not a regular file (a device or a socket): " +
-                     allowed);
+    throw SceneError("scene file '" + path +
+                     "' is not a regular file (a device or a socket): " + allowed);
   std::ifstream f(path, std::ios::binary);
   if (!f) throw SceneError("scene file '" + path + "' cannot be read");
   std::string text(kMaxSceneBytes + 1, '\0');
@@ -1149,8 +1148,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (f.bad()) throw SceneError("scene file '" + path + "' cannot be read");
   text.resize(std::size_t(f.gcount()));
   if (text.size() > kMaxSceneBytes)
-    throw SceneError("scene file '" + path + "' is larger than " +
-                     std::to_string(kMaxSceneBytes) + " bytes: " + allowed);
+    throw SceneError("scene file '" + path + "' is larger than " + std::to_string(kMaxSceneBytes) +
+                     " bytes: " + allowed);
   return parse_scene(text, path, overrides);
 }
 

@@ -182,8 +182,8 @@ void load_state(Simulation& sim, const std::string& path) {
     const bool after_previous =
         k == 0 || i > first[k - 1] || (i == first[k - 1] && j > second[k - 1]);
     if (i < 0 || i >= j || j >= std::int64_t(n) || !after_previous)
-      throw h5::Error(shown + ": contact_pair row " + std::to_string(k) + " (" +
-                      std::to_string(i) + ", " + std::to_string(j) +
+      throw h5::Error(shown + ": contact_pair row " + std::to_string(k) + " (" + std::to_string(i) +
+                      ", " + std::to_string(j) +
                       ") is not a valid pair: allowed: 0 ≤ first < second < " + std::to_string(n) +
                       ", rows in increasing (first, second) order, each pair once");
     first[k] = std::uint32_t(i);

@@ -95,8 +95,7 @@ TEST(Scene, StateFileIsANameInsideTheOutputFolder) {
   // The same rule for the scene file's value, and for an empty or over-long name.
   EXPECT_NE(error_of("[output]\nstate_file = \"../x.h5\"\n").find("output.state_file"),
             std::string::npos);
-  EXPECT_NE(error_of("[output]\nstate_file = \"\"\n").find("output.state_file"),
-            std::string::npos);
+  EXPECT_NE(error_of("[output]\nstate_file = \"\"\n").find("output.state_file"), std::string::npos);
   EXPECT_NE(error_of("", {"output.state_file=" + std::string(256, 'a')}).find("255"),
             std::string::npos);
   // Names are accepted as they are (campaigns name samples freely).

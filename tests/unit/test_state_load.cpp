@@ -16,7 +16,8 @@ namespace {
 // Three spheres in a row, two contacts with a shear history: a state small enough to
 // rewrite dataset by dataset.
 fs::path saved_state() {
-  const fs::path d = fs::temp_directory_path() / ("pendular-state-load-" + std::to_string(getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("pendular-state-load-" + std::to_string(getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   Simulation sim;
