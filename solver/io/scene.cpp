@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <variant>
@@ -952,6 +953,74 @@ std::string to_toml(const KeySpec& k, const Value& v) {
   return "";
 }
 
+// ---- What the generation can place (loading/generation.cpp). ----
+// It places the spheres one at a time, largest first, at random points of a cube of side
+// (N·E[4/3·π·R³]/solid_fraction)^(1/3), each after at most 2000 attempts. Two ways of asking
+// for the impossible are refused here: a cube no wider than the largest sphere (the
+// generator's own first test, in the same arithmetic), and a solid fraction at which this
+// placement jams before it is reached, whatever the count and the seed.
+
+/// The lowest solid fraction at which the placement fails for radius ratios up to `ratio`
+/// (radius_max / radius_min), measured on 30 000 and 300 000 spheres (seeds 1 and 2, every
+/// one failed; docs/scenes.md): the jamming of random sequential addition with 2000 attempts,
+/// below the 0.38 of unlimited attempts. Fewer spheres jam earlier (the walls take a larger
+/// share of the box), so these hold for every count. A ratio between two rows takes the
+/// larger one's fraction (a wider size range packs more), so what is refused always fails.
+struct Jamming {
+  double ratio, solid_fraction;
+};
+constexpr Jamming kJamming[] = {{1.0, 0.29},  {1.02, 0.30}, {1.05, 0.30}, {1.1, 0.31},
+                                {1.15, 0.31}, {1.2, 0.32},  {1.3, 0.34},  {1.4, 0.35}};
+
+std::string cloud_keys(const Scene& s) {
+  return "keys 'particles.count' = '" + std::to_string(s.particles.count) +
+         "', 'generation.solid_fraction' = '" + format_number(s.generation.solid_fraction) +
+         "', 'particles.radius_min' = '" + format_number(s.particles.radius_min) +
+         "', 'particles.radius_max' = '" + format_number(s.particles.radius_max) + "'";
+}
+
+void check_cloud(const Scene& s, const std::string& where) {
+  const double a = s.particles.radius_min, b = s.particles.radius_max;
+  const double phi = s.generation.solid_fraction;
+  // generate_cloud's box, expression for expression, so that the boundary is its own.
+  const double mean_r3 = b > a ? (b * b * b * b - a * a * a * a) / (4.0 * (b - a)) : a * a * a;
+  const auto solid_of = [&](std::int64_t n) {
+    return double(n) * 4.0 / 3.0 * std::numbers::pi * mean_r3;
+  };
+  const auto fits = [&](std::int64_t n) { return std::cbrt(solid_of(n) / phi) > 2.0 * b; };
+  if (!fits(s.particles.count)) {
+    std::int64_t fewest =
+        std::max<std::int64_t>(1, std::int64_t(phi * 8.0 * b * b * b / solid_of(1)));
+    while (!fits(fewest)) ++fewest;
+    // The largest fraction that fits, rounded down to what the message shows.
+    const double widest = std::floor(solid_of(s.particles.count) / (8.0 * b * b * b) * 1e3) / 1e3;
+    char side[64];
+    std::snprintf(side, sizeof side, "%.3g m, is not wider than the largest sphere (%.3g m)",
+                  std::cbrt(solid_of(s.particles.count) / phi), 2.0 * b);
+    throw SceneError(
+        where + ": " + cloud_keys(s) +
+        " are invalid together: the generation's cubic box, of side (N·mean sphere "
+        "volume / solid_fraction)^(1/3) = " +
+        side + ": allowed: particles.count ≥ " + std::to_string(fewest) +
+        " at this solid fraction and these radii" +
+        (widest >= 0.05 ? ", or generation.solid_fraction < " + format_number(widest) : ""));
+  }
+  const double ratio = b / a;
+  for (const Jamming& j : kJamming)
+    if (ratio <= j.ratio) {
+      if (phi >= j.solid_fraction)
+        throw SceneError(
+            where + ": " + cloud_keys(s) +
+            " are invalid together: random sequential addition (2000 attempts a sphere) jams "
+            "below solid fraction " +
+            format_number(j.solid_fraction) + " for radius_max/radius_min ≤ " +
+            format_number(j.ratio) + " (here " + format_number(ratio) +
+            "), whatever the count and the seed: allowed: generation.solid_fraction < " +
+            format_number(j.solid_fraction) + ", or a wider range of radii");
+      break;
+    }
+}
+
 } // namespace
 
 std::string printable(std::string_view text) {
@@ -1103,6 +1172,8 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
                      format_number(s.particles.radius_max) +
                      "' is invalid: allowed: at most 10 × particles.radius_min (" +
                      format_number(s.particles.radius_min) + "; size ratio ≤ 10)");
+  if (std::find(s.stages.begin(), s.stages.end(), "generate") != s.stages.end())
+    check_cloud(s, origin);
 
   // The effective scene, every key explicit, in table order.
   std::ostringstream text;

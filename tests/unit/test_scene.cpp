@@ -134,3 +134,43 @@ TEST(Scene, RepeatedSetLastOneWinsAndIsRecorded) {
       << s.text;
   EXPECT_EQ(parse_scene("", "t", {"engine.damping=0.1"}).text.find("given"), std::string::npos);
 }
+
+// The generation's cube (side (N·E[4/3·π·R³]/φ)^(1/3)) must be wider than the largest
+// sphere: one sphere at the default radii (1.75e-5–3.5e-5 m, E[R³] = 2.01e-14 m³) and
+// φ = 0.3 gets a side of (4/3·π·2.01e-14 m³/0.3)^(1/3) = 6.55e-5 m < 7e-5 m; two get
+// 8.25e-5 m. The largest fraction for one sphere is 8.42e-14 m³/(7e-5 m)³ = 0.2454.
+TEST(Scene, RefusesACloudWhoseBoxCannotHoldASphere) {
+  const auto e = error_of("", {"particles.count=1"});
+  EXPECT_NE(e.find("'particles.count' = '1'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'generation.solid_fraction' = '0.3'"), std::string::npos) << e;
+  EXPECT_NE(e.find("6.55e-05 m, is not wider than the largest sphere (7e-05 m)"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("particles.count ≥ 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("generation.solid_fraction < 0.245"), std::string::npos) << e;
+  EXPECT_EQ(error_of("", {"particles.count=2"}), "");
+  EXPECT_EQ(error_of("", {"particles.count=1", "generation.solid_fraction=0.2"}), "");
+  // Only a scene that generates is held to it (a --from run keeps the state's spheres).
+  EXPECT_EQ(error_of("", {"particles.count=1", "stages=[\"triaxial\"]"}), "");
+}
+
+// Equal spheres jam before φ = 0.29 (measured: every count and seed tried failed, see
+// kJamming); the default φ = 0.3 with equal radii is refused, 0.28 is allowed; a 2:1 range
+// (the default) is held to nothing below the key's own limit 0.35.
+TEST(Scene, RefusesASolidFractionTheGenerationJamsBelow) {
+  const std::vector<std::string> equal = {"particles.radius_min=2e-5", "particles.radius_max=2e-5"};
+  const auto e = error_of("", equal);
+  EXPECT_NE(e.find("'particles.radius_max' = '2e-05'"), std::string::npos) << e;
+  EXPECT_NE(e.find("jams below solid fraction 0.29"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: generation.solid_fraction < 0.29"), std::string::npos) << e;
+  auto with = [](std::vector<std::string> v, const std::string& extra) {
+    v.push_back(extra);
+    return v;
+  };
+  EXPECT_EQ(error_of("", with(equal, "generation.solid_fraction=0.28")), "");
+  // A ratio of 1.03 takes the 1.05 row (0.30): refused at 0.3, allowed at 0.29.
+  const std::vector<std::string> narrow = {"particles.radius_min=2e-5",
+                                           "particles.radius_max=2.06e-5"};
+  EXPECT_NE(error_of("", narrow).find("jams below solid fraction 0.3 "), std::string::npos);
+  EXPECT_EQ(error_of("", with(narrow, "generation.solid_fraction=0.29")), "");
+  EXPECT_EQ(error_of("", {"generation.solid_fraction=0.35"}), "");
+}
