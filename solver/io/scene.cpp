@@ -958,19 +958,21 @@ std::string to_toml(const KeySpec& k, const Value& v) {
 // (N·E[4/3·π·R³]/solid_fraction)^(1/3), each after at most 2000 attempts. Two ways of asking
 // for the impossible are refused here: a cube no wider than the largest sphere (the
 // generator's own first test, in the same arithmetic), and a solid fraction at which this
-// placement jams before it is reached, whatever the count and the seed.
+// placement jams before it is reached, whatever the seed.
 
-/// The lowest solid fraction at which the placement fails for radius ratios up to `ratio`
-/// (radius_max / radius_min), measured on 30 000 and 300 000 spheres (seeds 1 and 2, every
-/// one failed; docs/scenes.md): the jamming of random sequential addition with 2000 attempts,
-/// below the 0.38 of unlimited attempts. Fewer spheres jam earlier (the walls take a larger
-/// share of the box), so these hold for every count. A ratio between two rows takes the
-/// larger one's fraction (a wider size range packs more), so what is refused always fails.
+/// Near-equal radii: from `solid_fraction` on, the placement of `kJammedFrom` or more spheres
+/// fails for every seed (random sequential addition with 2000 attempts jams below the 0.38
+/// of unlimited attempts; fewer spheres jam earlier, the walls taking more of the box).
+/// Measured (docs/scenes.md): seeds 1–20 for every count 2–200 and seeds 1–2 at 30 000 and
+/// 300 000 spheres all fail; a ratio up to a row's takes that row. A wider range of radii
+/// packs looser and is left to the generation (it fails with exit 1 if it cannot place).
 struct Jamming {
-  double ratio, solid_fraction;
+  double ratio, solid_fraction; // radius_max / radius_min up to `ratio`
 };
-constexpr Jamming kJamming[] = {{1.0, 0.29},  {1.02, 0.30}, {1.05, 0.30}, {1.1, 0.31},
-                                {1.15, 0.31}, {1.2, 0.32},  {1.3, 0.34},  {1.4, 0.35}};
+constexpr Jamming kJamming[] = {{1.0, 0.30}, {1.05, 0.31}, {1.1, 0.32}};
+// Up to 8 spheres a seed in twenty places them (radii and luck), so these counts are not
+// refused.
+constexpr std::int64_t kJammedFrom = 10;
 
 std::string cloud_keys(const Scene& s) {
   return "keys 'particles.count' = '" + std::to_string(s.particles.count) +
@@ -1007,15 +1009,16 @@ void check_cloud(const Scene& s, const std::string& where) {
   }
   const double ratio = b / a;
   for (const Jamming& j : kJamming)
-    if (ratio <= j.ratio) {
+    if (ratio <= j.ratio && s.particles.count >= kJammedFrom) {
       if (phi >= j.solid_fraction)
         throw SceneError(
             where + ": " + cloud_keys(s) +
             " are invalid together: random sequential addition (2000 attempts a sphere) jams "
             "below solid fraction " +
             format_number(j.solid_fraction) + " for radius_max/radius_min ≤ " +
-            format_number(j.ratio) + " (here " + format_number(ratio) +
-            "), whatever the count and the seed: allowed: generation.solid_fraction < " +
+            format_number(j.ratio) + " (here " + format_number(ratio) + ") with " +
+            std::to_string(kJammedFrom) +
+            " or more spheres, whatever the seed: allowed: generation.solid_fraction < " +
             format_number(j.solid_fraction) + ", or a wider range of radii");
       break;
     }

@@ -153,24 +153,29 @@ TEST(Scene, RefusesACloudWhoseBoxCannotHoldASphere) {
   EXPECT_EQ(error_of("", {"particles.count=1", "stages=[\"triaxial\"]"}), "");
 }
 
-// Equal spheres jam before φ = 0.29 (measured: every count and seed tried failed, see
-// kJamming); the default φ = 0.3 with equal radii is refused, 0.28 is allowed; a 2:1 range
-// (the default) is held to nothing below the key's own limit 0.35.
+// Equal spheres jam before φ = 0.3 (measured: every count from 10 and every seed tried
+// failed, see kJamming); the default φ = 0.3 with equal radii is refused, 0.29 is allowed,
+// and so are fewer than 10 spheres (a seed in twenty places them); a 2:1 range (the
+// default) is held to nothing below the key's own limit 0.35.
 TEST(Scene, RefusesASolidFractionTheGenerationJamsBelow) {
   const std::vector<std::string> equal = {"particles.radius_min=2e-5", "particles.radius_max=2e-5"};
   const auto e = error_of("", equal);
   EXPECT_NE(e.find("'particles.radius_max' = '2e-05'"), std::string::npos) << e;
-  EXPECT_NE(e.find("jams below solid fraction 0.29"), std::string::npos) << e;
-  EXPECT_NE(e.find("allowed: generation.solid_fraction < 0.29"), std::string::npos) << e;
+  EXPECT_NE(e.find("jams below solid fraction 0.3 "), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: generation.solid_fraction < 0.3,"), std::string::npos) << e;
   auto with = [](std::vector<std::string> v, const std::string& extra) {
     v.push_back(extra);
     return v;
   };
-  EXPECT_EQ(error_of("", with(equal, "generation.solid_fraction=0.28")), "");
-  // A ratio of 1.03 takes the 1.05 row (0.30): refused at 0.3, allowed at 0.29.
+  EXPECT_EQ(error_of("", with(equal, "generation.solid_fraction=0.29")), "");
+  EXPECT_EQ(error_of("", with(equal, "particles.count=9")), "");
+  EXPECT_NE(error_of("", with(equal, "particles.count=10")), "");
+  // A ratio of 1.03 takes the 1.05 row (0.31): refused at 0.31, allowed at 0.3.
   const std::vector<std::string> narrow = {"particles.radius_min=2e-5",
                                            "particles.radius_max=2.06e-5"};
-  EXPECT_NE(error_of("", narrow).find("jams below solid fraction 0.3 "), std::string::npos);
-  EXPECT_EQ(error_of("", with(narrow, "generation.solid_fraction=0.29")), "");
+  EXPECT_NE(error_of("", with(narrow, "generation.solid_fraction=0.31"))
+                .find("jams below solid fraction 0.31 "),
+            std::string::npos);
+  EXPECT_EQ(error_of("", narrow), "");
   EXPECT_EQ(error_of("", {"generation.solid_fraction=0.35"}), "");
 }
