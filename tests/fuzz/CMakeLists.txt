@@ -19,3 +19,7 @@ set_tests_properties(fuzz.scene fuzz.scene_exec PROPERTIES TIMEOUT 600 LABELS fu
                      ENVIRONMENT OMP_NUM_THREADS=1)
 # Resolve every symbol once in the driver, not lazily in each forked case.
 target_link_options(pendular_scene_fuzz PRIVATE -Wl,-z,now)
+# Where the generation's placement jams (a measurement behind the scene's jamming refusal,
+# docs/scenes.md); built, not run by ctest.
+add_executable(pendular_generation_jamming generation_jamming.cpp)
+target_link_libraries(pendular_generation_jamming PRIVATE pendular_solver)
