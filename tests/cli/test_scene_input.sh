@@ -30,15 +30,15 @@ SAVE=(--set 'stages=["generate","save_state"]' --set particles.count=40 -q)
 
 # Output names stay inside --out and off the run's own files.
 mkdir -p "$T/run"
-echo precious > "$T/victim.txt"
+echo precious > "$T/run/victim.txt" # what '../victim.txt' names from --out $T/run/a
 check "state_file '../victim.txt' refused" \
   refused "output.state_file" "../victim.txt" "a file name inside --out" -- \
   "$SOLVE" run "$SCENE" --out "$T/run/a" "${SAVE[@]}" --set 'output.state_file="../victim.txt"'
-check "victim file untouched" grep -qx precious "$T/victim.txt"
+check "victim file untouched" grep -qx precious "$T/run/victim.txt"
 check "refused run made no folder" test ! -e "$T/run/a"
-check "absolute state_file refused" refused "output.state_file" "'$T/victim.txt'" -- \
-  "$SOLVE" run "$SCENE" --out "$T/run/b" "${SAVE[@]}" --set "output.state_file=$T/victim.txt"
-check "victim file still untouched" grep -qx precious "$T/victim.txt"
+check "absolute state_file refused" refused "output.state_file" "'$T/run/victim.txt'" -- \
+  "$SOLVE" run "$SCENE" --out "$T/run/b" "${SAVE[@]}" --set "output.state_file=$T/run/victim.txt"
+check "victim file still untouched" grep -qx precious "$T/run/victim.txt"
 for name in run.h5.part run.h5 run.failed.h5 run.pvd run.log .run.lock vtk state.h5.part sub/s.h5; do
   check "state_file '$name' refused" refused "output.state_file" "'$name'" -- \
     "$SOLVE" run "$SCENE" --out "$T/run/c" "${SAVE[@]}" --set "output.state_file=$name"
