@@ -963,14 +963,15 @@ std::string to_toml(const KeySpec& k, const Value& v) {
 /// Near-equal radii: from `solid_fraction` on, the placement of `kJammedFrom` or more spheres
 /// fails for every seed (random sequential addition with 2000 attempts jams below the 0.38
 /// of unlimited attempts; fewer spheres jam earlier, the walls taking more of the box).
-/// Measured (docs/scenes.md): seeds 1–20 for every count 2–200 and seeds 1–2 at 30 000 and
-/// 300 000 spheres all fail; a ratio up to a row's takes that row. A wider range of radii
-/// packs looser and is left to the generation (it fails with exit 1 if it cannot place).
+/// Measured (docs/scenes.md, tests/fuzz/generation_jamming.cpp): no seed of 1–20 places any
+/// count from 8 to 200, and neither seed 1 nor 2 places 1000, 30 000 or 300 000 spheres, even
+/// 0.01 below these fractions. A ratio up to a row's takes that row. A wider range of radii
+/// is left to the generation (it fails with exit 1 if it cannot place).
 struct Jamming {
   double ratio, solid_fraction; // radius_max / radius_min up to `ratio`
 };
 constexpr Jamming kJamming[] = {{1.0, 0.30}, {1.05, 0.31}, {1.1, 0.32}};
-// Up to 8 spheres a seed in twenty places them (radii and luck), so these counts are not
+// Fewer spheres are placed by a seed in ten or twenty (4, 6 and 7 were), so they are not
 // refused.
 constexpr std::int64_t kJammedFrom = 10;
 
