@@ -3,9 +3,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <variant>
@@ -27,6 +29,7 @@ struct KeySpec {
   bool min_open = false, max_open = false;
   std::vector<std::string> choices = {};
   const char* doc = "";
+  bool file_name = false; // a name of a file the run writes in its --out folder
 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -415,14 +418,15 @@ const std::vector<KeySpec>& key_table() {
        "write vtk/*.vtp and run.pvd"},
       {"output.state_file",
        Type::String,
-       "path",
+       "name",
        R"("state.h5")",
        -kInf,
        kInf,
        false,
        false,
        {},
-       "save_state target, relative to --out"},
+       "save_state target: a file in the --out folder",
+       true},
   };
   return keys;
 }
@@ -457,7 +461,32 @@ std::string format_number(double v) {
   return std::string(buf, end);
 }
 
+// What a file-name key allows. The run writes run.h5, run.failed.h5, run.pvd, run.log,
+// .run.lock and vtk/ in its --out folder, each through a temporary NAME.part; an output
+// name is joined to that folder, so it may neither leave it nor take one of those names.
+constexpr const char* kFileNameRule =
+    "a file name inside --out: at most 255 bytes, no '/' or control characters, not '.' or "
+    "'..', not ending in '.part', not 'vtk' and not starting with 'run.' or '.run.' (the run's "
+    "own run.h5, run.failed.h5, run.pvd, run.log, .run.lock)";
+
+/// Why `name` is not allowed by kFileNameRule, or "" if it is.
+std::string file_name_problem(const std::string& name) {
+  const auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
+  const auto ends = [&](const std::string& x) {
+    return name.size() >= x.size() && name.compare(name.size() - x.size(), x.size(), x) == 0;
+  };
+  if (name.size() > 255) return "longer than 255 bytes";
+  if (name == "." || name == "..") return "a folder, not a file name";
+  if (name.find('/') != std::string::npos) return "a path, not a file name";
+  if (std::any_of(name.begin(), name.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+    return "contains a control character";
+  if (name == "vtk" || starts("run.") || starts(".run.")) return "a name of the run's own files";
+  if (ends(".part")) return "a temporary name";
+  return "";
+}
+
 std::string range_text(const KeySpec& k) {
+  if (k.file_name) return kFileNameRule;
   std::ostringstream s;
   if (!k.choices.empty()) {
     s << "one of {";
@@ -593,6 +622,9 @@ Value convert(const std::string& where, const KeySpec& k, const std::string& sho
     refuse(where, k, shown);
   case Type::String:
     if (text.empty()) refuse(where, k, shown, "empty");
+    if (k.file_name)
+      if (const std::string why = file_name_problem(text); !why.empty())
+        refuse(where, k, shown, why);
     if (!k.choices.empty() &&
         std::find(k.choices.begin(), k.choices.end(), text) == k.choices.end())
       refuse(where, k, shown);
@@ -921,7 +953,100 @@ std::string to_toml(const KeySpec& k, const Value& v) {
   return "";
 }
 
+// ---- What the generation can place (loading/generation.cpp). ----
+// It places the spheres one at a time, largest first, at random points of a cube of side
+// (N·E[4/3·π·R³]/solid_fraction)^(1/3), each after at most 2000 attempts. Two ways of asking
+// for the impossible are refused here: a cube no wider than the largest sphere (the
+// generator's own first test, in the same arithmetic), and a solid fraction at which this
+// placement jams before it is reached, whatever the seed.
+
+/// Near-equal radii: from `solid_fraction` on, the placement of `kJammedFrom` or more spheres
+/// fails for every seed (random sequential addition with 2000 attempts jams below the 0.38
+/// of unlimited attempts; fewer spheres jam earlier, the walls taking more of the box).
+/// Measured (docs/scenes.md, tests/fuzz/generation_jamming.cpp): no seed of 1–20 places any
+/// count from 8 to 200, and neither seed 1 nor 2 places 1000, 30 000 or 300 000 spheres, even
+/// 0.01 below these fractions. A ratio up to a row's takes that row. A wider range of radii
+/// is left to the generation (it fails with exit 1 if it cannot place).
+struct Jamming {
+  double ratio, solid_fraction; // radius_max / radius_min up to `ratio`
+};
+constexpr Jamming kJamming[] = {{1.0, 0.30}, {1.05, 0.31}, {1.1, 0.32}};
+// Fewer spheres are placed by a seed in ten or twenty (4, 6 and 7 were), so they are not
+// refused.
+constexpr std::int64_t kJammedFrom = 10;
+
+std::string cloud_keys(const Scene& s) {
+  return "keys 'particles.count' = '" + std::to_string(s.particles.count) +
+         "', 'generation.solid_fraction' = '" + format_number(s.generation.solid_fraction) +
+         "', 'particles.radius_min' = '" + format_number(s.particles.radius_min) +
+         "', 'particles.radius_max' = '" + format_number(s.particles.radius_max) + "'";
+}
+
+void check_cloud(const Scene& s, const std::string& where) {
+  const double a = s.particles.radius_min, b = s.particles.radius_max;
+  const double phi = s.generation.solid_fraction;
+  // generate_cloud's box, expression for expression, so that the boundary is its own.
+  const double mean_r3 = b > a ? (b * b * b * b - a * a * a * a) / (4.0 * (b - a)) : a * a * a;
+  const auto solid_of = [&](std::int64_t n) {
+    return double(n) * 4.0 / 3.0 * std::numbers::pi * mean_r3;
+  };
+  const auto fits = [&](std::int64_t n) { return std::cbrt(solid_of(n) / phi) > 2.0 * b; };
+  if (!fits(s.particles.count)) {
+    std::int64_t fewest =
+        std::max<std::int64_t>(1, std::int64_t(phi * 8.0 * b * b * b / solid_of(1)));
+    while (!fits(fewest)) ++fewest;
+    // The largest fraction that fits, rounded down to what the message shows.
+    const double widest = std::floor(solid_of(s.particles.count) / (8.0 * b * b * b) * 1e3) / 1e3;
+    char side[64];
+    std::snprintf(side, sizeof side, "%.3g m, is not wider than the largest sphere (%.3g m)",
+                  std::cbrt(solid_of(s.particles.count) / phi), 2.0 * b);
+    throw SceneError(
+        where + ": " + cloud_keys(s) +
+        " are invalid together: the generation's cubic box, of side (N·mean sphere "
+        "volume / solid_fraction)^(1/3) = " +
+        side + ": allowed: particles.count ≥ " + std::to_string(fewest) +
+        " at this solid fraction and these radii" +
+        (widest >= 0.05 ? ", or generation.solid_fraction < " + format_number(widest) : ""));
+  }
+  const double ratio = b / a;
+  for (const Jamming& j : kJamming)
+    if (ratio <= j.ratio && s.particles.count >= kJammedFrom) {
+      if (phi >= j.solid_fraction)
+        throw SceneError(
+            where + ": " + cloud_keys(s) +
+            " are invalid together: random sequential addition (2000 attempts a sphere) jams "
+            "below solid fraction " +
+            format_number(j.solid_fraction) + " for radius_max/radius_min ≤ " +
+            format_number(j.ratio) + " (here " + format_number(ratio) + ") with " +
+            std::to_string(kJammedFrom) +
+            " or more spheres, whatever the seed: allowed: generation.solid_fraction < " +
+            format_number(j.solid_fraction) + ", or a wider range of radii");
+      break;
+    }
+}
+
 } // namespace
+
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const unsigned char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c == 0x7f) {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += char(c);
+    }
+  }
+  return out;
+}
 
 Scene parse_scene(const std::string& toml_text, const std::string& origin,
                   const std::vector<std::string>& overrides) {
@@ -941,6 +1066,10 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
     where[item.name] = at;
     given.insert(item.name);
   }
+  // A key given again through --set replaces the earlier value (campaigns compose groups of
+  // overrides: a base group, then a knob that changes one of its keys); the effective
+  // scene says so.
+  std::map<std::string, int> set_count;
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0 || trim(o.substr(0, eq)).empty())
@@ -950,6 +1079,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
     const KeySpec* k = find_key(name);
     if (!k) unknown_key("--set", name, value);
     values[name] = convert_override(*k, value);
+    ++set_count[name];
     where[name] = "--set";
     given.insert(name);
   }
@@ -1046,10 +1176,16 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
                      format_number(s.particles.radius_max) +
                      "' is invalid: allowed: at most 10 × particles.radius_min (" +
                      format_number(s.particles.radius_min) + "; size ratio ≤ 10)");
+  if (std::find(s.stages.begin(), s.stages.end(), "generate") != s.stages.end())
+    check_cloud(s, origin);
 
   // The effective scene, every key explicit, in table order.
   std::ostringstream text;
   text << "# effective scene (" << origin << (overrides.empty() ? "" : " + overrides") << ")\n";
+  for (const auto& [name, times] : set_count)
+    if (times > 1)
+      text << "# --set " << name << " given " << times << " times: the last ("
+           << to_toml(*find_key(name), values.at(name)) << ") is used\n";
   std::string section;
   for (const KeySpec& k : key_table()) {
     const std::string full = k.name;
@@ -1067,11 +1203,29 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  // A directory opens as a stream that reads nothing (an empty scene that would run), and a
+  // device may read without end: only regular files and pipes (a scene made by a command)
+  // are read, and at most kMaxSceneBytes of them.
+  const std::string allowed = "allowed: a scene file (TOML) of at most " +
+                              std::to_string(kMaxSceneBytes) + " bytes (1 MiB)";
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status))
+    throw SceneError("scene file '" + path + "' is a directory: " + allowed);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_fifo(status))
+    throw SceneError("scene file '" + path +
+                     "' is not a regular file (a device or a socket): " + allowed);
   std::ifstream f(path, std::ios::binary);
   if (!f) throw SceneError("scene file '" + path + "' cannot be read");
-  std::ostringstream buf;
-  buf << f.rdbuf();
-  return parse_scene(buf.str(), path, overrides);
+  std::string text(kMaxSceneBytes + 1, '\0');
+  f.read(text.data(), std::streamsize(text.size()));
+  if (f.bad()) throw SceneError("scene file '" + path + "' cannot be read");
+  text.resize(std::size_t(f.gcount()));
+  if (text.size() > kMaxSceneBytes)
+    throw SceneError("scene file '" + path + "' is larger than " + std::to_string(kMaxSceneBytes) +
+                     " bytes: " + allowed);
+  return parse_scene(text, path, overrides);
 }
 
 std::string scene_keys_markdown() {
