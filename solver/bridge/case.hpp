@@ -14,6 +14,13 @@ inline constexpr double deg = pi / 180.0; ///< one degree in radians
 inline constexpr double max_radius_ratio = 1000.0;
 /// Largest u* accepted: the bridge at contact then has a filling angle ~ sqrt(2/u*) ≈ 0.08°.
 inline constexpr double max_suction_star = 1e6;
+/// Largest contact angle a bridge table (and so the DEM's capillary law, and the scene key
+/// capillary.contact_angle_deg) accepts: the table covers θ in [0°, 89°]. Up to θ = 89° the
+/// exact solver finds the rupture and the whole stable branch at every (r, u*) of the domain
+/// (r in [1, 1000], u* in [0, 1e6]; docs/bridge.md §4.5). Closer to 90° the filling angles are
+/// bounded by δ1 + δ2 < 180° − 2θ and the solver's limit varies with (r, u*): lowest at r = 1,
+/// u* <= 1 (89.43°), rising with u* and r (89.82° at r = 1.5, u* = 14).
+inline constexpr double max_table_contact_angle_deg = 89.0;
 
 struct BridgeCase {
   double radius_ratio = 1.0;  ///< r = R2/R1, in [1, max_radius_ratio]

@@ -106,10 +106,19 @@ int run_query(const BridgeCommandOptions& o, std::ostream& out) {
   } else if (m == "table") {
     require(!o.filling_given && !o.volume_given,
             "--model table answers --separation-star and --rupture only");
+    // A table covers one contact angle, within [0, max_table_contact_angle_deg]; beyond it
+    // the nodes would have no bridge to hold, so the question is refused, not answered.
+    require(o.contact_angle_deg <= max_table_contact_angle_deg,
+            "--contact-angle-deg " + num(o.contact_angle_deg) + " outside the table's range [0, " +
+                num(max_table_contact_angle_deg) + "] (--model table; --model exact takes θ < 90)");
     BridgeTable tab;
-    if (!o.table_file.empty())
+    if (!o.table_file.empty()) {
       tab = load_table(o.table_file);
-    else {
+      const double stored = tab.spec().contact_angle / deg;
+      require(std::fabs(stored - o.contact_angle_deg) <= 1e-9 * std::max(1.0, stored),
+              "--contact-angle-deg " + num(o.contact_angle_deg) + " is not the stored table's " +
+                  num(stored) + " (" + o.table_file + ")");
+    } else {
       // The table a DEM run would use around this pair: r in [1, max(2, r)], u* within a
       // factor √2 either side (a radius range of 2), default resolution.
       TableSpec sp;

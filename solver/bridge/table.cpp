@@ -13,8 +13,10 @@ namespace pendular::bridge {
 
 std::string TableSpec::validate() const {
   std::ostringstream m;
-  if (!(contact_angle >= 0.0 && contact_angle < 0.5 * pi))
-    m << "contact angle " << contact_angle / deg << "° outside [0°, 90°)";
+  // The bound in radians with a relative slack: callers convert degrees with other roundings.
+  if (!(contact_angle >= 0.0 && contact_angle <= max_table_contact_angle_deg * deg * (1 + 1e-12)))
+    m << "contact angle " << contact_angle / deg << "° outside the table's range [0°, "
+      << max_table_contact_angle_deg << "°]";
   else if (!(r_min >= 1.0 && r_max >= r_min && r_max <= max_radius_ratio))
     m << "radius-ratio range [" << r_min << ", " << r_max << "] not within [1, " << max_radius_ratio
       << "]";
@@ -54,24 +56,29 @@ BridgeTable BridgeTable::build(const TableSpec& spec) {
   const int nr = spec.n_r, nu = spec.n_u, nx = spec.n_xi;
   t.rupture_.assign(static_cast<std::size_t>(nr) * nu, 0.0);
   t.nodes_.assign(static_cast<std::size_t>(nr) * nu * nx * n_fields, 0.0);
-  int unreachable = 0;
+  // A node without a solution has no value to interpolate: the first one met per radius ratio
+  // is kept and the table refused (no placeholder ever enters the nodes).
+  struct Missing {
+    int j = -1, k = -1; ///< u* and ξ node; k = -1: no rupture at (r, u*)
+    double separation = 0.0;
+  };
+  std::vector<Missing> missing(nr);
   // One radius ratio per task; along u* (ascending) each rupture search starts from the
   // previous one (δ1_rup varies slowly in ln u*), along ξ each root from the previous two.
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : unreachable)
+#pragma omp parallel for schedule(dynamic, 1)
   for (int i = 0; i < nr; ++i) {
     double prev_rup = 0.0;
-    for (int j = 0; j < nu; ++j) {
+    for (int j = 0; j < nu && missing[i].j < 0; ++j) {
       const ExactSolver s({t.node_r(i), t.node_u(j), spec.contact_angle}, spec.solver);
       const Rupture& rup =
           prev_rup > 0.0 ? s.rupture_near(0.6 * prev_rup, 1.3 * prev_rup) : s.rupture();
-      if (!rup.exists) { // cannot happen for valid inputs; keep the table defined anyway
-        unreachable += nx;
-        continue;
+      if (!rup.exists) {
+        missing[i] = {j, -1, 0.0};
+        break;
       }
       prev_rup = rup.delta1;
       t.rupture_[static_cast<std::size_t>(i) * nu + j] = std::log(rup.separation);
       double d_prev = rup.delta1, d_prev2 = rup.delta1;
-      Bridge last = rup.bridge;
       for (int k = 0; k < nx; ++k) {
         const double xi = t.node_xi(k);
         const double S = rup.separation * (1.0 - xi * xi);
@@ -80,13 +87,13 @@ BridgeTable BridgeTable::build(const TableSpec& spec) {
           const double hint = (k >= 2) ? 2.0 * d_prev - d_prev2 : d_prev * 1.02;
           b = s.at_separation(S, hint);
         }
-        if (!b.exists) { // the stable branch ends above S: hold its last value
-          ++unreachable;
-          b = last;
+        // No bridge (the stable branch ends above S), or values without a logarithm.
+        if (!b.exists || !(b.force > 0.0 && b.volume > 0.0 && b.delta1 > 0.0 && b.delta2 > 0.0)) {
+          missing[i] = {j, k, S};
+          break;
         }
         d_prev2 = d_prev;
         d_prev = b.delta1;
-        last = b;
         double* v = &t.nodes_[((static_cast<std::size_t>(i) * nu + j) * nx + k) * n_fields];
         // Logarithms: all four are positive on the stable branch and close to power laws of
         // u* and r (V* ∝ u*^-2 at contact), which cubic interpolation in ln u* then follows
@@ -98,7 +105,19 @@ BridgeTable BridgeTable::build(const TableSpec& spec) {
       }
     }
   }
-  t.unreachable_ = unreachable;
+  for (int i = 0; i < nr; ++i) {
+    const Missing& f = missing[i];
+    if (f.j < 0) continue;
+    std::ostringstream m;
+    m << "bridge table: no bridge at the node r = " << t.node_r(i) << ", u* = " << t.node_u(f.j)
+      << ", θ = " << spec.contact_angle / deg << "°";
+    if (f.k < 0)
+      m << " (the exact solver finds no rupture)";
+    else
+      m << ", S* = " << f.separation << " (the stable branch ends above it)";
+    m << ": outside the domain the table can cover";
+    throw std::invalid_argument(m.str());
+  }
   t.build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return t;
 }
@@ -115,11 +134,13 @@ BridgeTable BridgeTable::from_arrays(const TableSpec& spec, std::vector<double> 
   for (double v : nodes)
     if (!std::isfinite(v))
       throw std::invalid_argument("bridge table holds a non-finite node value");
+  if (unreachable != 0)
+    throw std::invalid_argument("bridge table holds " + std::to_string(unreachable) +
+                                " nodes without a bridge (placeholders): rebuild it");
   BridgeTable t;
   t.spec_ = spec;
   t.rupture_ = std::move(rupture);
   t.nodes_ = std::move(nodes);
-  t.unreachable_ = unreachable;
   return t;
 }
 

@@ -21,7 +21,7 @@
 namespace pendular::bridge {
 
 struct TableSpec {
-  double contact_angle = 0.0; ///< θ, radians
+  double contact_angle = 0.0; ///< θ, radians, in [0, max_table_contact_angle_deg·deg]
   double r_min = 1.0, r_max = 2.0;
   int n_r = 9;
   double u_min = 1.0, u_max = 1.0; ///< u* range; u_min = u_max (n_u = 1) for one suction
@@ -55,9 +55,12 @@ public:
   enum Field { force_f = 0, volume_f = 1, delta1_f = 2, delta2_f = 3 };
 
   BridgeTable() = default;
-  /// Solve every node (OpenMP over radius ratios). Throws std::invalid_argument on a bad spec.
+  /// Solve every node (OpenMP over radius ratios). Throws std::invalid_argument on a bad spec
+  /// and on a node where the exact solver finds no bridge (naming it): every node holds a
+  /// solution, none a placeholder.
   static BridgeTable build(const TableSpec& spec);
-  /// Reassemble from stored arrays (HDF5 reader). Throws std::invalid_argument if inconsistent.
+  /// Reassemble from stored arrays (HDF5 reader). Throws std::invalid_argument if inconsistent
+  /// or if `unreachable_nodes` (nodes stored without a bridge) is not 0.
   static BridgeTable from_arrays(const TableSpec& spec, std::vector<double> rupture,
                                  std::vector<double> nodes, int unreachable_nodes);
 
@@ -67,9 +70,9 @@ public:
   /// ln of the node values (all positive on the stable branch), index
   /// ((i·n_u + j)·n_xi + k)·n_fields + field.
   const std::vector<double>& node_values() const { return nodes_; }
-  /// Nodes whose separation lies below the end of the stable branch (tiny u* at large r):
-  /// they hold the value at the branch's end and are counted here.
-  int unreachable_nodes() const { return unreachable_; }
+  /// Nodes without a bridge: always 0, since build and from_arrays refuse such a table (kept
+  /// for the file attribute and the benchmarks' reports).
+  int unreachable_nodes() const { return 0; }
   double build_seconds() const { return build_seconds_; }
 
   bool covers(double r, double u_star) const noexcept;
@@ -125,7 +128,6 @@ private:
   TableSpec spec_;
   std::vector<double> rupture_;
   std::vector<double> nodes_;
-  int unreachable_ = 0;
   double build_seconds_ = 0.0;
 };
 
