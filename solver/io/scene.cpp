@@ -1,4 +1,5 @@
 #include "io/scene.hpp"
+#include "bridge/case.hpp"
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -316,9 +317,9 @@ const std::vector<KeySpec>& key_table() {
        "deg",
        "0",
        0,
-       90,
+       bridge::max_table_contact_angle_deg,
        false,
-       true,
+       false,
        {},
        "solid-liquid contact angle θ"},
       {"capillary.branch",
