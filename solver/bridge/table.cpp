@@ -72,7 +72,7 @@ BridgeTable BridgeTable::build(const TableSpec& spec) {
       const ExactSolver s({t.node_r(i), t.node_u(j), spec.contact_angle}, spec.solver);
       const Rupture& rup =
           prev_rup > 0.0 ? s.rupture_near(0.6 * prev_rup, 1.3 * prev_rup) : s.rupture();
-      if (!rup.exists) {
+      if (!rup.exists || !(rup.separation > 0.0)) { // S*_rup is stored as its logarithm
         missing[i] = {j, -1, 0.0};
         break;
       }
@@ -114,7 +114,7 @@ BridgeTable BridgeTable::build(const TableSpec& spec) {
     if (f.k < 0)
       m << " (the exact solver finds no rupture)";
     else
-      m << ", S* = " << f.separation << " (the stable branch ends above it)";
+      m << ", S* = " << f.separation << " (no bridge on the stable branch there)";
     m << ": outside the domain the table can cover";
     throw std::invalid_argument(m.str());
   }

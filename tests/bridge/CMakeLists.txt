@@ -4,6 +4,7 @@ add_executable(pendular_bridge_tests
   test_queries.cpp
   test_closed_forms.cpp
   test_table.cpp
+  test_table_domain.cpp
   test_capillary_table.cpp
   test_hard_cases.cpp
   test_table_h5.cpp
@@ -37,3 +38,11 @@ else()
 endif()
 
 gtest_discover_tests(pendular_bridge_tests PROPERTIES LABELS bridge DISCOVERY_TIMEOUT 60)
+
+# The capillary law's contact-angle range seen from a wet DEM run (needs the whole solver).
+if(TARGET pendular_solver)
+  add_executable(pendular_bridge_dem_tests test_wet_contact_angle.cpp)
+  target_link_libraries(pendular_bridge_dem_tests PRIVATE pendular_solver GTest::gtest_main)
+  gtest_discover_tests(pendular_bridge_dem_tests PROPERTIES LABELS bridge DISCOVERY_TIMEOUT 60
+                       ENVIRONMENT "${PENDULAR_TEST_ENV}")
+endif()

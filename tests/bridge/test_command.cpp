@@ -170,6 +170,63 @@ TEST(Command, TableModelReadsAStoredTable) {
   std::filesystem::remove(path);
 }
 
+// The question of the issue: at θ = 89.9° (r = 1.5, u* = 14) the exact solver has no bridge;
+// the table model must not answer one. It refuses the angle (exit 2, the option, the value
+// and the table's range named; nothing on stdout) where it used to print F* = V* = 1 with
+// status ok. Around the exact solver's switch (between 89.8° and 89.85° here) the table
+// refuses both sides: its range ends at 89°, where it answers the exact bridge (F* to 1e-5
+// relative, the default resolution's accuracy; 12 digits printed).
+TEST(Command, TableModelRefusesContactAnglesBeyondItsRange) {
+  auto query = [](const std::string& model, const std::string& theta) {
+    return run({"--radius-ratio", "1.5", "--suction-star", "14", "--contact-angle-deg", theta,
+                "--separation-star", "0", "--model", model, "--json"});
+  };
+  const CliResult exact = query("exact", "89.9");
+  ASSERT_EQ(exact.code, 0) << exact.err;
+  EXPECT_NE(exact.out.find("\"status\": \"no_solution\""), std::string::npos) << exact.out;
+  EXPECT_NE(query("exact", "89.8").out.find("\"status\": \"ok\""), std::string::npos);
+  EXPECT_NE(query("exact", "89.85").out.find("\"status\": \"no_solution\""), std::string::npos);
+  for (const char* theta : {"89.9", "89.85", "89.8", "89.01"}) {
+    const CliResult t = query("table", theta);
+    EXPECT_EQ(t.code, 2) << theta << ": " << t.out;
+    EXPECT_TRUE(t.out.empty()) << theta << ": " << t.out;
+    EXPECT_NE(t.err.find(std::string("--contact-angle-deg ") + theta +
+                         " outside the table's "
+                         "range [0, 89]"),
+              std::string::npos)
+        << t.err;
+  }
+  const CliResult edge = query("table", "89");
+  ASSERT_EQ(edge.code, 0) << edge.err;
+  const Bridge b = ExactSolver({1.5, 14.0, 89.0 * deg}).at_contact();
+  ASSERT_TRUE(b.exists);
+  EXPECT_NEAR(field(edge.out, "force_star"), b.force, 1e-5 * b.force);
+  EXPECT_NEAR(field(edge.out, "volume_star"), b.volume, 1e-5 * b.volume);
+}
+
+// A stored table covers one contact angle: asked at another, it refuses instead of
+// answering with its own angle's bridge.
+TEST(Command, StoredTableRefusesAnotherContactAngle) {
+  TableSpec sp;
+  sp.contact_angle = 20.0 * deg;
+  sp.n_r = 4;
+  sp.n_xi = 9;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("pendular_cli_theta_" + std::to_string(::getpid()) + ".h5"))
+                               .string();
+  save_table(BridgeTable::build(sp), path);
+  auto query = [&](const char* theta) {
+    return run({"--radius-ratio", "1.5", "--suction-star", "1", "--contact-angle-deg", theta,
+                "--separation-star", "0.01", "--model", "table", "--table-file", path});
+  };
+  EXPECT_EQ(query("20").code, 0);
+  const CliResult r = query("30");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--contact-angle-deg 30 is not the stored table's 20"), std::string::npos)
+      << r.err;
+  std::filesystem::remove(path);
+}
+
 TEST(Command, VolumeModeFindsTheSuction) {
   const Bridge b = ExactSolver({1.0, 250.0, 0.0}).at_separation(0.002);
   char v[64];
