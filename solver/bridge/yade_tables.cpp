@@ -80,6 +80,13 @@ std::vector<YadeFileReport> write_yade_tables(const YadeTableSpec& spec, const s
     // Separations: linear from contact to the rupture separation at zero suction, the
     // largest of all (S*_rup falls with u*).
     const ExactSolver s0({r, 0.0, spec.contact_angle}, spec.solver);
+    if (!s0.rupture().exists) { // no separation axis: every block would sit at D* = 0
+      std::ostringstream m;
+      m << "YADE tables: no bridge at zero suction for r = " << r
+        << ", θ = " << spec.contact_angle / deg
+        << "° (the exact solver finds no rupture; docs/bridge.md §4.5)";
+      throw std::invalid_argument(m.str());
+    }
     const double maxD = s0.rupture().separation;
     const int nD = spec.n_separations, nU = spec.n_suctions;
     std::vector<double> D(nD);

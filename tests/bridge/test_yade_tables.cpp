@@ -132,6 +132,26 @@ TEST(YadeTables, LegacySixColumnsAndInvalidSpecs) {
   EXPECT_THROW(write_yade_tables(s, dir), std::invalid_argument);
 }
 
+// The separation axis runs to the zero-suction rupture; where the exact solver has none
+// (θ = 89.9°, r = 1: its limit there is 89.43°, docs/bridge.md §4.5) the writer refuses
+// instead of writing blocks that all sit at D* = 0, and leaves no file.
+TEST(YadeTables, NoZeroSuctionBridgeIsRefused) {
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("pendular_yade_test90_" + std::to_string(::getpid())))
+                              .string();
+  std::filesystem::remove_all(dir);
+  YadeTableSpec s;
+  s.contact_angle = 89.9 * deg;
+  s.radius_ratios = {1.0};
+  s.n_suctions = 4;
+  s.n_separations = 3;
+  s.max_suction = 50.0;
+  EXPECT_TRUE(s.validate().empty());
+  EXPECT_THROW(write_yade_tables(s, dir), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(dir) / yade_file_name(1.0)));
+  std::filesystem::remove_all(dir);
+}
+
 #ifdef _OPENMP
 // DESIGN.md: results do not depend on the thread count. The files are byte-identical with one
 // and two threads (work is split in fixed blocks of suctions).
