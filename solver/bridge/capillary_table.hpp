@@ -28,7 +28,7 @@ enum class BridgeModel { table, exact, toroidal };
 struct CapillaryConditions {
   double suction = 0.0;         ///< Δu = u_gas − u_liquid, Pa, >= 0
   double surface_tension = 0.0; ///< γ, N/m, > 0
-  double contact_angle = 0.0;   ///< θ, radians, [0, π/2)
+  double contact_angle = 0.0;   ///< θ, radians, [0, π/2); tables: <= max_table_contact_angle_deg
   std::string validate() const;
 };
 
