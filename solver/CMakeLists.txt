@@ -34,6 +34,7 @@ add_library(pendular_solver STATIC
   io/vtk_writer.cpp
   io/run_recorder.cpp
   io/progress.cpp
+  app/run_folder.cpp
   app/run_command.cpp)
 target_include_directories(pendular_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pendular_solver PUBLIC pendular_runfile pendular_bridge Eigen3::Eigen OpenMP::OpenMP_CXX CLI11::CLI11

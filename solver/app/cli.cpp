@@ -4,6 +4,7 @@
 #include "app/cli.hpp"
 #include "app/run_command.hpp"
 #include "io/scene.hpp"
+#include "runfile/h5file.hpp"
 #include <CLI/CLI.hpp>
 #include <iostream>
 #ifdef PENDULAR_HAVE_BRIDGE_COMMAND
@@ -12,7 +13,8 @@
 
 namespace pendular::app {
 
-int solve_main(int argc, char** argv) {
+namespace {
+int parse_and_run(int argc, char** argv) {
   CLI::App app{"pendular-solve: DEM of wet granular media in the pendular regime"};
   app.require_subcommand(1);
   int exit_code = 0;
@@ -65,6 +67,21 @@ int solve_main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   return exit_code;
+}
+} // namespace
+
+int solve_main(int argc, char** argv) {
+  h5::skip_library_shutdown(); // see there: a full disk must not crash the exit
+  // Nothing escapes: an error no command caught is still one line and exit 1, never an
+  // abort (exit 134).
+  try {
+    return parse_and_run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "pendular-solve: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "pendular-solve: unexpected error (not a standard exception)\n";
+  }
+  return 1;
 }
 
 } // namespace pendular::app

@@ -1,4 +1,5 @@
 #include "app/run_command.hpp"
+#include "app/run_folder.hpp"
 #include "engine/parallel.hpp"
 #include "io/progress.hpp"
 #include "io/run_recorder.hpp"
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "pendular_version.hpp" // generated at build time: PENDULAR_VERSION
 
@@ -74,6 +76,104 @@ physics::CapillaryParams capillary_params(const io::Scene& s) {
 int refuse(const std::string& message) {
   std::cerr << "pendular-solve: " << message << "\n";
   return 2;
+}
+
+// The stages, in order, recording into `writer` (and VTK); `status` becomes step_limit when
+// engine.max_steps stops a stage. Throws on a numerical failure or a failed write.
+void run_stages(const RunOptions& o, const io::Scene& scene, Simulation& sim,
+                runfile::RunWriter& writer, io::TerminalProgress& progress, Log& log,
+                std::string& status) {
+  const auto& stages = scene.stages;
+  io::RunRecorder recorder(writer, stages, o.out_dir, scene.output.vtk, scene.capillary.enabled);
+  loading::StageDriver driver(sim, &recorder, &progress, scene.engine.max_steps,
+                              scene.output.series_interval);
+  for (std::size_t k = 0; k < stages.size() && status == runfile::kStatusCompleted; ++k) {
+    const std::string& name = stages[k];
+    const int index = static_cast<int>(k);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::int64_t step0 = sim.step_count;
+    const double time0 = sim.time;
+    log.line("stage %d '%s' starts at step %lld", index, name.c_str(),
+             static_cast<long long>(step0));
+    driver.begin(index, name);
+    loading::StageEnd end = loading::StageEnd::Completed;
+    if (name == "generate") {
+      loading::generate_cloud(sim, {scene.particles.count, std::uint64_t(scene.particles.seed),
+                                    scene.particles.radius_min, scene.particles.radius_max,
+                                    scene.particles.density, scene.generation.solid_fraction});
+      sim.prepare();
+      writer.set_attr("particles", std::int64_t(sim.particles.size()));
+      writer.set_attr("timestep", sim.timestep);
+      driver.begin(index, name);
+      driver.sample();
+    } else if (name == "compact") {
+      end = loading::compact_isotropic(driver, equilibrium_params(scene, scene.compaction.stress),
+                                       scene.material.compaction_friction_deg);
+    } else if (name == "friction") {
+      end = loading::switch_friction(driver, equilibrium_params(scene, scene.loading.confinement),
+                                     scene.material.friction_deg);
+    } else if (name == "wet") {
+      end = loading::wet_state(driver, equilibrium_params(scene, scene.loading.confinement),
+                               capillary_params(scene), scene.capillary.table_refinement);
+    } else if (name == "suction_path") {
+      end = loading::suction_path(driver, equilibrium_params(scene, scene.loading.confinement),
+                                  capillary_params(scene), scene.capillary.path,
+                                  scene.capillary.table_refinement, &recorder);
+    } else if (name == "triaxial") {
+      loading::TriaxialParams tp{scene.loading.confinement,
+                                 scene.loading.strain_rate,
+                                 scene.loading.max_axial_strain,
+                                 scene.loading.servo_gain,
+                                 scene.loading.servo_integral_gain,
+                                 scene.loading.servo_speed_factor,
+                                 scene.output.snapshot_strain_interval};
+      end = loading::triaxial_compression(driver, tp);
+    } else if (name == "save_state") {
+      const std::filesystem::path p(scene.output.state_file);
+      const std::string target =
+          p.is_absolute() ? p.string() : (std::filesystem::path(o.out_dir) / p).string();
+      io::save_state(sim, target);
+      log.line("state saved to %s", target.c_str());
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string end_text = end == loading::StageEnd::Completed ? "completed" : "step_limit";
+    if (name != "save_state") driver.snapshot(name);
+    recorder.stage_done(index, step0, sim.step_count - step0, sim.time - time0, wall, o.threads,
+                        end_text);
+    progress.finish_line();
+    log.line("stage %d '%s' %s: %lld steps, %.3f s simulated, %.2f s wall, porosity %.4f", index,
+             name.c_str(), end_text.c_str(), static_cast<long long>(sim.step_count - step0),
+             sim.time - time0, wall, sim.porosity());
+    if (end == loading::StageEnd::StepLimit) status = runfile::kStatusStepLimit;
+  }
+}
+
+// After a failure: the run file becomes run.failed.h5 when it can be completed (closed,
+// read back); when the failure was in writing the run file itself, or it cannot be
+// completed, it is removed and no run.failed.h5 is left.
+void keep_what_was_recorded(std::optional<runfile::RunWriter>& writer, const std::exception& e,
+                            Log& log) {
+  if (!writer) { // the run file could not even be created (its .part is removed)
+    std::cerr << "pendular-solve: no run.failed.h5: the run file could not be created\n";
+    return;
+  }
+  const auto* h5_error = dynamic_cast<const h5::Error*>(&e);
+  if (h5_error && h5_error->file == writer->part_path()) {
+    writer->discard();
+    std::cerr << "pendular-solve: no run.failed.h5: writing the run file failed, so "
+              << writer->part_path() << " was removed\n";
+    log.line("run file removed (its write failed)");
+    return;
+  }
+  try {
+    const std::string kept = writer->finish(runfile::kStatusFailed, e.what());
+    std::cerr << "pendular-solve: what was recorded is in " << kept << "\n";
+  } catch (const std::exception& e2) {
+    std::cerr << "pendular-solve: no run.failed.h5: the run file could not be completed ("
+              << e2.what() << "), so " << writer->part_path() << " was removed\n";
+    log.line("run file removed: %s", e2.what());
+  }
 }
 
 } // namespace
@@ -149,6 +249,18 @@ int run_scene(const RunOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) return refuse("option '--out' = '" + o.out_dir + "' cannot be created: " + ec.message());
+  // The folder is this run's from here on: locked before anything is written in it, then
+  // cleared of an earlier run's results (the --from input excepted, already read).
+  RunFolderLock lock;
+  if (const std::string busy = lock.acquire(o.out_dir); !busy.empty()) return refuse(busy);
+  std::vector<std::string> removed;
+  try {
+    removed = remove_stale_outputs(o.out_dir, scene.output.state_file, o.from_state);
+  } catch (const std::exception& e) {
+    std::cerr << "pendular-solve: cannot clear an earlier run's outputs from '" << o.out_dir
+              << "': " << e.what() << "\n";
+    return 1;
+  }
   parallel::set_threads(o.threads);
 
   // ---- The run. ----
@@ -156,100 +268,46 @@ int run_scene(const RunOptions& o) {
   log.line("pendular-solve %s: run %s -> %s, %d thread(s)%s%s", PENDULAR_VERSION,
            o.scene_path.c_str(), o.out_dir.c_str(), o.threads,
            o.from_state.empty() ? "" : ", from ", o.from_state.c_str());
-  const std::string run_path = o.out_dir + "/run.h5";
-  runfile::RunWriter writer(run_path);
-  writer.set_attr("code_version", std::string(PENDULAR_VERSION));
-  writer.set_attr("scene", scene.text);
-  writer.set_attr("scene_origin", o.scene_path);
-  writer.set_attr("threads", std::int64_t(o.threads));
-  writer.set_attr("started_at", now_iso());
-  writer.set_attr("from_state", o.from_state);
-  if (!o.from_state.empty()) {
-    writer.set_attr("particles", std::int64_t(sim.particles.size()));
-    writer.set_attr("timestep", sim.timestep);
+  if (!removed.empty()) {
+    std::string names;
+    for (const std::string& r : removed) names += " " + r;
+    log.line("removed an earlier run's outputs:%s", names.c_str());
   }
-  io::RunRecorder recorder(writer, stages, o.out_dir, scene.output.vtk, scene.capillary.enabled);
+  const std::string run_path = o.out_dir + "/run.h5";
+  h5::QuietErrors quiet_hdf5; // failures are reported in one line, with the system's reason
+  std::optional<runfile::RunWriter> writer;
   io::TerminalProgress progress(!o.quiet);
-  loading::StageDriver driver(sim, &recorder, &progress, scene.engine.max_steps,
-                              scene.output.series_interval);
-
   std::string status = runfile::kStatusCompleted;
   try {
-    for (std::size_t k = 0; k < stages.size() && status == runfile::kStatusCompleted; ++k) {
-      const std::string& name = stages[k];
-      const int index = static_cast<int>(k);
-      const auto t0 = std::chrono::steady_clock::now();
-      const std::int64_t step0 = sim.step_count;
-      const double time0 = sim.time;
-      log.line("stage %d '%s' starts at step %lld", index, name.c_str(),
-               static_cast<long long>(step0));
-      driver.begin(index, name);
-      loading::StageEnd end = loading::StageEnd::Completed;
-      if (name == "generate") {
-        loading::generate_cloud(sim, {scene.particles.count, std::uint64_t(scene.particles.seed),
-                                      scene.particles.radius_min, scene.particles.radius_max,
-                                      scene.particles.density, scene.generation.solid_fraction});
-        sim.prepare();
-        writer.set_attr("particles", std::int64_t(sim.particles.size()));
-        writer.set_attr("timestep", sim.timestep);
-        driver.begin(index, name);
-        driver.sample();
-      } else if (name == "compact") {
-        end = loading::compact_isotropic(driver, equilibrium_params(scene, scene.compaction.stress),
-                                         scene.material.compaction_friction_deg);
-      } else if (name == "friction") {
-        end = loading::switch_friction(driver, equilibrium_params(scene, scene.loading.confinement),
-                                       scene.material.friction_deg);
-      } else if (name == "wet") {
-        end = loading::wet_state(driver, equilibrium_params(scene, scene.loading.confinement),
-                                 capillary_params(scene), scene.capillary.table_refinement);
-      } else if (name == "suction_path") {
-        end = loading::suction_path(driver, equilibrium_params(scene, scene.loading.confinement),
-                                    capillary_params(scene), scene.capillary.path,
-                                    scene.capillary.table_refinement, &recorder);
-      } else if (name == "triaxial") {
-        loading::TriaxialParams tp{scene.loading.confinement,
-                                   scene.loading.strain_rate,
-                                   scene.loading.max_axial_strain,
-                                   scene.loading.servo_gain,
-                                   scene.loading.servo_integral_gain,
-                                   scene.loading.servo_speed_factor,
-                                   scene.output.snapshot_strain_interval};
-        end = loading::triaxial_compression(driver, tp);
-      } else if (name == "save_state") {
-        const std::filesystem::path p(scene.output.state_file);
-        const std::string target =
-            p.is_absolute() ? p.string() : (std::filesystem::path(o.out_dir) / p).string();
-        io::save_state(sim, target);
-        log.line("state saved to %s", target.c_str());
-      }
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const std::string end_text = end == loading::StageEnd::Completed ? "completed" : "step_limit";
-      if (name != "save_state") driver.snapshot(name);
-      recorder.stage_done(index, step0, sim.step_count - step0, sim.time - time0, wall, o.threads,
-                          end_text);
-      progress.finish_line();
-      log.line("stage %d '%s' %s: %lld steps, %.3f s simulated, %.2f s wall, porosity %.4f", index,
-               name.c_str(), end_text.c_str(), static_cast<long long>(sim.step_count - step0),
-               sim.time - time0, wall, sim.porosity());
-      if (end == loading::StageEnd::StepLimit) status = runfile::kStatusStepLimit;
+    writer.emplace(run_path);
+    writer->set_attr("code_version", std::string(PENDULAR_VERSION));
+    writer->set_attr("scene", scene.text);
+    writer->set_attr("scene_origin", o.scene_path);
+    writer->set_attr("threads", std::int64_t(o.threads));
+    writer->set_attr("started_at", now_iso());
+    writer->set_attr("from_state", o.from_state);
+    if (!o.from_state.empty()) {
+      writer->set_attr("particles", std::int64_t(sim.particles.size()));
+      writer->set_attr("timestep", sim.timestep);
     }
+    run_stages(o, scene, sim, *writer, progress, log, status);
+    writer->set_attr("finished_at", now_iso());
   } catch (const std::exception& e) {
     progress.finish_line();
-    const std::string what = std::string(e.what());
-    log.line("FAILED: %s", what.c_str());
-    std::cerr << "pendular-solve: run failed at step " << sim.step_count << ": " << what << "\n";
-    try {
-      const std::string kept = writer.finish(runfile::kStatusFailed, what);
-      std::cerr << "pendular-solve: what was recorded is in " << kept << "\n";
-    } catch (const std::exception& e2) {
-      std::cerr << "pendular-solve: could not close the run file: " << e2.what() << "\n";
-    }
+    log.line("FAILED: %s", e.what());
+    std::cerr << "pendular-solve: run failed at step " << sim.step_count << ": " << e.what()
+              << "\n";
+    keep_what_was_recorded(writer, e, log);
     return 1;
   }
-  writer.set_attr("finished_at", now_iso());
-  writer.finish(status);
+  try {
+    writer->finish(status);
+  } catch (const std::exception& e) {
+    log.line("FAILED: %s", e.what());
+    std::cerr << "pendular-solve: cannot complete " << run_path << ": " << e.what()
+              << "; no run.h5 was written\n";
+    return 1;
+  }
   log.line("run %s: %s", status.c_str(), run_path.c_str());
   return 0;
 }

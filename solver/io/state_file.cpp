@@ -15,8 +15,8 @@ void put1(hid_t g, const char* name, const std::vector<double>& v) {
 }
 } // namespace
 
-void save_state(const Simulation& sim, const std::string& path) {
-  const std::string part = path + ".part";
+namespace {
+void write_state(const Simulation& sim, const std::string& part) {
   {
     h5::File f = h5::File::create(part);
     h5::Handle g = h5::group(f.id(), "/state", true);
@@ -63,8 +63,26 @@ void save_state(const Simulation& sim, const std::string& path) {
       h5::write_dataset(s, "meniscus", c.meniscus.data(), {c.meniscus.size()});
       h5::write_attr(s, "suction", sim.capillary_params.suction);
     }
+    g.reset();
+    f.close(); // checked: a full disk shows here at the latest
   }
-  std::filesystem::rename(part, path);
+  if (!h5::readable(part, "/state", "format_version"))
+    throw h5::Error("'" + part + "' does not read back as HDF5 after closing", part);
+}
+} // namespace
+
+// Written as PATH.part, closed (checked) and read back, then renamed: a file under the
+// final name is complete. On any failure the .part file is removed and nothing is renamed.
+void save_state(const Simulation& sim, const std::string& path) {
+  const std::string part = path + ".part";
+  try {
+    write_state(sim, part);
+    std::filesystem::rename(part, path);
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(part, ec);
+    throw std::runtime_error("cannot write state file '" + path + "': " + e.what());
+  }
 }
 
 bool state_is_wet(const std::string& path) {

@@ -1,12 +1,16 @@
 #include "io/vtk_writer.hpp"
 #include "engine/capillary_state.hpp"
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -17,6 +21,31 @@
 namespace pendular::io {
 
 namespace {
+// Whether the file ends with the closing tag of a VTK XML file: the writer's last act, so
+// a file cut short by a full disk does not have it.
+bool ends_complete(const std::string& path) {
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  if (!f) return false;
+  const std::streamoff size = f.tellg();
+  const std::streamoff n = std::min<std::streamoff>(size, 64);
+  std::string tail(static_cast<std::size_t>(n), '\0');
+  f.seekg(size - n);
+  f.read(tail.data(), n);
+  return f && tail.find("</VTKFile>") != std::string::npos;
+}
+
+// PATH.part, checked (the writer's error code and the file's end: VTK 9.1's Write()
+// returns 1 even when the disk is full), then renamed; on failure .part is removed.
+void commit_part(const std::string& part, const std::string& path, const std::string& failure) {
+  if (!failure.empty() || !ends_complete(part)) {
+    std::error_code ec;
+    std::filesystem::remove(part, ec);
+    throw std::runtime_error("cannot write '" + path +
+                             "': " + (failure.empty() ? "the file is incomplete" : failure));
+  }
+  std::filesystem::rename(part, path);
+}
+
 void write_polydata(vtkPolyData* data, const std::string& path) {
   vtkNew<vtkXMLPolyDataWriter> w;
   const std::string part = path + ".part";
@@ -25,8 +54,24 @@ void write_polydata(vtkPolyData* data, const std::string& path) {
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
   w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw std::runtime_error("VTK: cannot write " + part);
-  std::filesystem::rename(part, path);
+  // VTK's own multi-line report is replaced by the one-line error below.
+  const bool display = vtkObject::GetGlobalWarningDisplay();
+  vtkObject::GlobalWarningDisplayOff();
+  const int ok = w->Write();
+  vtkObject::SetGlobalWarningDisplay(display);
+  const unsigned long code = w->GetErrorCode();
+  std::string failure;
+  // Codes below UserError are the system's errno (ENOSPC on a full disk); vtkErrorCode's
+  // names for its own codes live in a VTK module this code does not link.
+  if (code != vtkErrorCode::NoError && code < vtkErrorCode::UserError)
+    failure = std::strerror(static_cast<int>(code));
+  else if (code == vtkErrorCode::OutOfDiskSpaceError)
+    failure = "out of disk space";
+  else if (code != vtkErrorCode::NoError)
+    failure = "VTK error code " + std::to_string(code);
+  else if (ok != 1)
+    failure = "VTK's writer failed";
+  commit_part(part, path, failure);
 }
 
 vtkNew<vtkDoubleArray> vector_array(const char* name, const SphereVectors& v) {
@@ -132,21 +177,21 @@ void VtkSeriesWriter::write(const Simulation& sim, const std::string& name) {
 
 void VtkSeriesWriter::write_collection() const {
   const std::string path = out_dir_ + "/run.pvd";
-  {
-    std::ofstream f(path + ".part");
-    f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
-         "byte_order=\"LittleEndian\">\n"
-      << "  <Collection>\n";
-    char buf[64];
-    for (const Entry& e : entries_) {
-      std::snprintf(buf, sizeof buf, "%.9e", e.time);
-      f << "    <DataSet timestep=\"" << buf << "\" group=\"\" part=\"" << e.part << "\" file=\""
-        << e.file << "\"/>\n";
-    }
-    f << "  </Collection>\n</VTKFile>\n";
-    if (!f) throw std::runtime_error("cannot write " + path);
+  const std::string part = path + ".part";
+  std::ofstream f(part);
+  f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\">\n"
+    << "  <Collection>\n";
+  char buf[64];
+  for (const Entry& e : entries_) {
+    std::snprintf(buf, sizeof buf, "%.9e", e.time);
+    f << "    <DataSet timestep=\"" << buf << "\" group=\"\" part=\"" << e.part << "\" file=\""
+      << e.file << "\"/>\n";
   }
-  std::filesystem::rename(path + ".part", path);
+  f << "  </Collection>\n</VTKFile>\n";
+  // Checked only after the close: the buffered tail is written (and can fail) there.
+  f.close();
+  commit_part(part, path, f ? "" : "write or close failed: " + std::string(std::strerror(errno)));
 }
 
 } // namespace pendular::io

@@ -2,7 +2,8 @@
 // ParaView output: per snapshot, vtk/<name>_particles.vtp (points with radius, velocity,
 // angular velocity, id) and vtk/<name>_contacts.vtp (lines between touching centres with
 // normal force and tangential force magnitude), written with VTK's XML writers; run.pvd
-// indexes them by time. Every file is written under .part and renamed.
+// indexes them by time. Every file is written under .part, checked complete and renamed;
+// a failed write throws std::runtime_error naming the file and leaves no .part behind.
 #include "engine/simulation.hpp"
 #include <string>
 #include <vector>

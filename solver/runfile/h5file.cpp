@@ -3,11 +3,48 @@
 namespace pendular::h5 {
 
 namespace {
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw Error("HDF5: " + what + " failed");
+// The system's reason for the failure on HDF5's error stack (its low-level I/O layer
+// records "error message = '<strerror>'"), or "" when there is none.
+herr_t find_reason(unsigned, const H5E_error2_t* e, void* out) {
+  const std::string desc = e->desc ? e->desc : "";
+  const std::string key = "error message = '";
+  const std::size_t at = desc.find(key);
+  if (at == std::string::npos) return 0;
+  const std::size_t from = at + key.size();
+  *static_cast<std::string*>(out) = desc.substr(from, desc.find('\'', from) - from);
+  return 1; // stop the walk
 }
-hid_t checked(hid_t id, const std::string& what) {
-  if (id < 0) throw Error("HDF5: " + what + " failed");
+
+std::string file_name(hid_t obj) {
+  if (obj < 0) return "";
+  ssize_t len;
+  H5E_BEGIN_TRY {
+    len = H5Fget_name(obj, nullptr, 0);
+  }
+  H5E_END_TRY;
+  if (len <= 0) return "";
+  std::string name(static_cast<std::size_t>(len), '\0');
+  H5Fget_name(obj, name.data(), static_cast<std::size_t>(len) + 1);
+  return name;
+}
+
+// "HDF5: <what> failed[ in '<file>'][: <reason>]".
+[[noreturn]] void fail(const std::string& what, const std::string& file) {
+  std::string reason;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, find_reason, &reason);
+  throw Error("HDF5: " + what + " failed" + (file.empty() ? "" : " in '" + file + "'") +
+                  (reason.empty() ? "" : ": " + reason),
+              file);
+}
+// `obj`: any identifier in the file, which the message then names.
+[[noreturn]] void fail(const std::string& what, hid_t obj) {
+  fail(what, file_name(obj));
+}
+void check(herr_t status, const std::string& what, hid_t obj = H5I_INVALID_HID) {
+  if (status < 0) fail(what, obj);
+}
+hid_t checked(hid_t id, const std::string& what, hid_t obj = H5I_INVALID_HID) {
+  if (id < 0) fail(what, obj);
   return id;
 }
 } // namespace
@@ -58,7 +95,38 @@ File File::open_rw(const std::string& path) {
 }
 
 void File::flush() {
-  check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush " + path_);
+  if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) fail("flush", path_);
+}
+
+void File::close() {
+  if (!file_.valid()) return;
+  // Objects still open in the file would keep it open after H5Fclose (HDF5's default
+  // "weak" close): refuse, so that a caller never renames a file HDF5 has not written out.
+  const ssize_t open_objects = H5Fget_obj_count(file_.get(), H5F_OBJ_ALL | H5F_OBJ_LOCAL);
+  if (open_objects != 1)
+    throw Error("HDF5: close " + path_ + " with " + std::to_string(open_objects - 1) +
+                " object(s) still open");
+  // Released first: a failed close must not be retried by the destructor.
+  if (H5Fclose(file_.release()) < 0) fail("close", path_);
+}
+
+bool readable(const std::string& path, const std::string& object, const std::string& attr) {
+  hid_t id;
+  H5E_BEGIN_TRY {
+    id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  }
+  H5E_END_TRY;
+  if (id < 0) return false;
+  htri_t has;
+  H5E_BEGIN_TRY {
+    has = H5Aexists_by_name(id, object.c_str(), attr.c_str(), H5P_DEFAULT);
+  }
+  H5E_END_TRY;
+  return H5Fclose(id) >= 0 && has > 0;
+}
+
+void skip_library_shutdown() {
+  H5dont_atexit();
 }
 
 QuietErrors::QuietErrors() {
@@ -107,7 +175,7 @@ Handle group(hid_t file, const std::string& path, bool create) {
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   return Handle(checked(H5Gcreate2(file, path.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
-                        "create group " + path),
+                        "create group " + path, file),
                 H5Gclose);
 }
 
@@ -131,7 +199,7 @@ std::vector<std::string> children(hid_t file, const std::string& group_path) {
 namespace {
 void replace_attr(hid_t obj, const std::string& name) {
   if (H5Aexists(obj, name.c_str()) > 0)
-    check(H5Adelete(obj, name.c_str()), "delete attribute " + name);
+    check(H5Adelete(obj, name.c_str()), "delete attribute " + name, obj);
 }
 } // namespace
 
@@ -144,10 +212,10 @@ void write_attr(hid_t obj, const std::string& name, const std::string& value) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle attr(
       checked(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-              "attribute " + name),
+              "attribute " + name, obj),
       H5Aclose);
   const std::string padded = value.empty() ? std::string(1, '\0') : value;
-  check(H5Awrite(attr.get(), type.get(), padded.data()), "write attribute " + name);
+  check(H5Awrite(attr.get(), type.get(), padded.data()), "write attribute " + name, obj);
 }
 
 void write_attr(hid_t obj, const std::string& name, double value) {
@@ -155,9 +223,9 @@ void write_attr(hid_t obj, const std::string& name, double value) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle attr(
       checked(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-              "attribute " + name),
+              "attribute " + name, obj),
       H5Aclose);
-  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
+  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name, obj);
 }
 
 void write_attr(hid_t obj, const std::string& name, std::int64_t value) {
@@ -165,9 +233,9 @@ void write_attr(hid_t obj, const std::string& name, std::int64_t value) {
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle attr(
       checked(H5Acreate2(obj, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-              "attribute " + name),
+              "attribute " + name, obj),
       H5Aclose);
-  check(H5Awrite(attr.get(), H5T_NATIVE_INT64, &value), "write attribute " + name);
+  check(H5Awrite(attr.get(), H5T_NATIVE_INT64, &value), "write attribute " + name, obj);
 }
 
 bool has_attr(hid_t obj, const std::string& name) {
@@ -224,13 +292,13 @@ void write_any(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_ty
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   Handle dset(checked(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT,
                                  H5P_DEFAULT, H5P_DEFAULT),
-                      "create dataset " + name),
+                      "create dataset " + name, loc),
               H5Dclose);
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
   if (count > 0)
     check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
-          "write dataset " + name);
+          "write dataset " + name, loc);
 }
 
 template <class T>
@@ -285,20 +353,20 @@ Column::Column(hid_t loc, const std::string& name, const std::string& units) {
   H5Pset_chunk(plist.get(), 1, &chunk);
   dataset_ = Handle(checked(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
                                        plist.get(), H5P_DEFAULT),
-                            "create column " + name),
+                            "create column " + name, loc),
                     H5Dclose);
   write_attr(dataset_.get(), "units", units);
 }
 
 void Column::append(double value) {
   const hsize_t new_size = size_ + 1;
-  check(H5Dset_extent(dataset_.get(), &new_size), "extend column");
+  check(H5Dset_extent(dataset_.get(), &new_size), "extend column", dataset_.get());
   Handle space(H5Dget_space(dataset_.get()), H5Sclose);
   const hsize_t start = size_, count = 1;
   H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, &start, nullptr, &count, nullptr);
   Handle mem(H5Screate_simple(1, &count, nullptr), H5Sclose);
   check(H5Dwrite(dataset_.get(), H5T_NATIVE_DOUBLE, mem.get(), space.get(), H5P_DEFAULT, &value),
-        "append column");
+        "append column", dataset_.get());
   size_ = new_size;
 }
 

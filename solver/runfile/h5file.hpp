@@ -11,7 +11,9 @@
 namespace pendular::h5 {
 
 struct Error : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit Error(const std::string& what, std::string file = "")
+      : std::runtime_error(what), file(std::move(file)) {}
+  std::string file; ///< the file a failed write was to, when known
 };
 
 /// Owns one HDF5 identifier and closes it with the matching H5*close.
@@ -25,6 +27,12 @@ public:
   Handle& operator=(Handle&& o) noexcept;
   ~Handle() { reset(); }
   void reset();
+  /// Gives up ownership without closing (for a caller that closes and checks itself).
+  hid_t release() noexcept {
+    const hid_t id = id_;
+    id_ = H5I_INVALID_HID;
+    return id;
+  }
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
 
@@ -40,8 +48,10 @@ public:
   static File open_rw(const std::string& path);
   hid_t id() const { return file_.get(); }
   const std::string& path() const { return path_; }
+  /// Both throw Error (naming the file and the system's reason, e.g. "No space left on
+  /// device") when HDF5 reports a failure; after a failed close the file is not usable.
   void flush();
-  void close() { file_.reset(); }
+  void close();
 
 private:
   Handle file_;
@@ -61,6 +71,17 @@ private:
   H5E_auto2_t func_ = nullptr;
   void* data_ = nullptr;
 };
+
+/// Whether `path` opens as HDF5 and its object `object` has attribute `attr`: the check
+/// that a file about to be given its final name is complete (HDF5 writes the superblock
+/// and cached metadata last, at close).
+bool readable(const std::string& path, const std::string& object, const std::string& attr);
+
+/// Makes HDF5 skip its library shutdown at process exit. HDF5 1.10 leaves a file whose
+/// flush failed (a full disk) half-closed, and the shutdown's forced close of it then
+/// crashes (H5F__close_cb); every file this program writes is closed, checked, explicitly,
+/// so nothing is left for the shutdown to do. Call before any other HDF5 call.
+void skip_library_shutdown();
 
 /// Opens group `path` (absolute), creating it and missing parents when `create`.
 Handle group(hid_t file, const std::string& path, bool create);

@@ -5,11 +5,17 @@
 
 namespace pendular::runfile {
 
-RunWriter::RunWriter(std::string final_path) : final_path_(std::move(final_path)) {
-  file_ = h5::File::create(final_path_ + ".part");
-  root_ = h5::group(file_.id(), "/", false);
-  h5::write_attr(root(), "format_version", kFormatVersion);
-  h5::write_attr(root(), "status", kStatusRunning);
+RunWriter::RunWriter(std::string final_path)
+    : final_path_(std::move(final_path)), part_path_(final_path_ + ".part") {
+  file_ = h5::File::create(part_path_);
+  try {
+    root_ = h5::group(file_.id(), "/", false);
+    h5::write_attr(root(), "format_version", kFormatVersion);
+    h5::write_attr(root(), "status", kStatusRunning);
+  } catch (...) {
+    discard();
+    throw;
+  }
 }
 
 RunWriter::~RunWriter() {
@@ -50,17 +56,40 @@ std::string RunWriter::failed_path(const std::string& final_path) {
   return (p.parent_path() / (p.stem().string() + ".failed" + p.extension().string())).string();
 }
 
-std::string RunWriter::finish(const std::string& status, const std::string& message) {
-  h5::write_attr(root(), "status", status);
-  if (!message.empty()) h5::write_attr(root(), "message", message);
+void RunWriter::close_handles() {
   series_.reset();
   columns_.clear();
   root_.reset();
-  file_.close();
+}
+
+std::string RunWriter::finish(const std::string& status, const std::string& message) {
   finished_ = true;
   const std::string target = status == kStatusFailed ? failed_path(final_path_) : final_path_;
-  std::filesystem::rename(final_path_ + ".part", target);
+  try {
+    h5::write_attr(root(), "status", status);
+    if (!message.empty()) h5::write_attr(root(), "message", message);
+    close_handles();
+    file_.close();
+    // Closed without error is not yet complete: it must open again and hold its status.
+    if (!h5::readable(part_path_, "/", "status"))
+      throw h5::Error("'" + part_path_ + "' does not read back as HDF5 after closing", part_path_);
+    std::filesystem::rename(part_path_, target);
+  } catch (...) {
+    discard();
+    throw;
+  }
   return target;
+}
+
+void RunWriter::discard() noexcept {
+  finished_ = true;
+  close_handles();
+  try {
+    file_.close();
+  } catch (...) { // a file that cannot be closed is removed all the same
+  }
+  std::error_code ec;
+  std::filesystem::remove(part_path_, ec);
 }
 
 } // namespace pendular::runfile

@@ -1,8 +1,10 @@
 #pragma once
-// Writes run.h5 atomically: everything goes to "<path>.part"; finish() renames it to
-// <path> on success, or to "<dir>/run.failed.h5"-style "<stem>.failed.h5" on failure, so
-// a file under the final name is always complete. The .part file is flushed after each
-// snapshot and stage so that it stays readable while the run goes on.
+// Writes run.h5 atomically: everything goes to "<path>.part"; finish() closes it (checked),
+// opens it again to see that it is complete, and only then renames it to <path> on
+// success, or to "<dir>/run.failed.h5"-style "<stem>.failed.h5" on failure, so a file
+// under a final name is always complete. When any of that fails, or the run ends with
+// discard(), the .part file is removed and no final-named file is made. The .part file
+// is flushed after each snapshot and stage so that it stays readable while the run goes on.
 #include "runfile/h5file.hpp"
 #include <map>
 #include <string>
@@ -41,13 +43,20 @@ public:
 
   void flush() { file_.flush(); }
   /// Sets status and moves the file to its final name (see above). Returns that name.
+  /// Throws h5::Error (the .part file then removed) when the file cannot be completed.
   std::string finish(const std::string& status, const std::string& message = "");
+  /// Abandons the run file (after a failed write to it): closes what it can, removes .part.
+  void discard() noexcept;
 
   const std::string& final_path() const { return final_path_; }
+  const std::string& part_path() const { return part_path_; }
   static std::string failed_path(const std::string& final_path);
 
 private:
+  void close_handles();
+
   std::string final_path_;
+  std::string part_path_;
   h5::File file_;
   h5::Handle root_;
   std::vector<ColumnSpec> column_specs_;
