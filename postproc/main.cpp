@@ -167,9 +167,7 @@ void add_run_options(CLI::App* cmd, post::RunOptions& o) {
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
 }
-} // namespace
-
-int main(int argc, char** argv) {
+int post_main(int argc, char** argv) {
   CLI::App app{"pendular-post: post-processing of pendular run files"};
   app.require_subcommand(1);
   int code = 0;
@@ -281,4 +279,17 @@ int main(int argc, char** argv) {
     return app.exit(err) == 0 ? 0 : 2;
   }
   return code;
+}
+} // namespace
+
+// Nothing escapes main: an error no command caught is one line and exit 1, never an abort.
+int main(int argc, char** argv) {
+  try {
+    return post_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "pendular-post: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "pendular-post: unexpected error (not a standard exception)\n";
+  }
+  return 1;
 }

@@ -9,7 +9,8 @@
 
 #include <iostream>
 
-int main(int argc, char** argv) {
+namespace {
+int render_main(int argc, char** argv) {
   using namespace pendular::render;
   CLI::App app{"pendular-render: figures of pendular runs without a display (OSMesa)"};
   app.require_subcommand(1);
@@ -39,4 +40,17 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+} // namespace
+
+// Nothing escapes main: an error no command caught is one line and exit 1, never an abort.
+int main(int argc, char** argv) {
+  try {
+    return render_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "pendular-render: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "pendular-render: unexpected error (not a standard exception)\n";
+  }
+  return 1;
 }
