@@ -47,6 +47,7 @@ gtest_discover_tests(pendular_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES T
 add_test(NAME cli.contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:pendular-solve> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.contract PROPERTIES TIMEOUT 300)
+add_subdirectory(faults)
 
 if(PENDULAR_BUILD_BRIDGE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bridge/CMakeLists.txt)
   add_subdirectory(bridge)
