@@ -58,8 +58,14 @@ std::vector<std::string> remove_stale_outputs(const std::string& dir, const std:
       stale.push_back(entry.path());
   }
   std::vector<std::string> removed;
-  for (const fs::path& p : stale)
-    if (fs::remove(p)) removed.push_back(fs::relative(p, d).string());
+  for (const fs::path& p : stale) {
+    // A name that cannot exist (too long, say) has nothing to remove; the run itself then
+    // fails on it with its own message.
+    std::error_code absent;
+    if (!fs::exists(fs::symlink_status(p, absent))) continue;
+    fs::remove(p);
+    removed.push_back(fs::relative(p, d).string());
+  }
   if (fs::exists(d / "vtk")) {
     fs::remove_all(d / "vtk");
     removed.push_back("vtk/");
