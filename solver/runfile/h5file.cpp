@@ -28,17 +28,27 @@ std::string file_name(hid_t obj) {
   return name;
 }
 
-// "HDF5: <what> failed[ in '<file>'][: <reason>]".
-[[noreturn]] void fail(const std::string& what, const std::string& file) {
+// The reason on HDF5's error stack, read before any other HDF5 call (each clears it).
+std::string reason_on_stack() {
   std::string reason;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, find_reason, &reason);
+  return reason;
+}
+
+// "HDF5: <what> failed[ in '<file>'][: <reason>]".
+[[noreturn]] void fail(const std::string& what, const std::string& file,
+                       const std::string& reason) {
   throw Error("HDF5: " + what + " failed" + (file.empty() ? "" : " in '" + file + "'") +
                   (reason.empty() ? "" : ": " + reason),
               file);
 }
+[[noreturn]] void fail(const std::string& what, const std::string& file) {
+  fail(what, file, reason_on_stack());
+}
 // `obj`: any identifier in the file, which the message then names.
 [[noreturn]] void fail(const std::string& what, hid_t obj) {
-  fail(what, file_name(obj));
+  const std::string reason = reason_on_stack();
+  fail(what, file_name(obj), reason);
 }
 void check(herr_t status, const std::string& what, hid_t obj = H5I_INVALID_HID) {
   if (status < 0) fail(what, obj);
@@ -299,6 +309,8 @@ void write_any(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_ty
   if (count > 0)
     check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
           "write dataset " + name, loc);
+  // Checked: HDF5 may hold the data in its sieve buffer until the dataset is closed.
+  check(H5Dclose(dset.release()), "close dataset " + name, loc);
 }
 
 template <class T>

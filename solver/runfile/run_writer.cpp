@@ -68,6 +68,9 @@ std::string RunWriter::finish(const std::string& status, const std::string& mess
   try {
     h5::write_attr(root(), "status", status);
     if (!message.empty()) h5::write_attr(root(), "message", message);
+    // The series' chunks wait in HDF5's caches: written (and checked) here, not at the
+    // unchecked close of their datasets.
+    file_.flush();
     close_handles();
     file_.close();
     // Closed without error is not yet complete: it must open again and hold its status.
