@@ -3,8 +3,9 @@
 # naming the file, never a crash; no final-named empty or truncated file (every .h5 opens
 # with h5dump, every .vtp/.pvd is complete XML) and no .part left; run.failed.h5 only if
 # complete. The disk: a 2 MB tmpfs filled to leave FREE kB, each FREE placing the failure
-# at a different write (run.h5 at the start or at a flush, the state file, a VTK file,
-# run.pvd). Without mount (not root), `ulimit -f` gives EFBIG instead, per file.
+# at a different write (measured with this scene: 100 run.h5 at its first flush, 160 and
+# 300 a run.h5 snapshot, 200 and 210 VTK particles and contacts, 220 run.pvd, 250 the
+# state file). Without mount (not root), `ulimit -f` gives EFBIG instead, per file.
 #   test_full_disk.sh SOLVE SRC
 SOLVE=$1
 SRC=$2
@@ -24,7 +25,7 @@ run_args=(--quiet --set output.vtk=true
 
 if mount -t tmpfs -o size=2m tmpfs "$T/disk" 2> /dev/null; then
   echo "# full disk: 2 MB tmpfs"
-  for free in 100 160 200 250 300 600; do
+  for free in 100 160 200 210 220 250 300 600; do
     rm -rf "${T:?}"/disk/*
     dd if=/dev/zero of="$T/disk/filler" bs=1k count=$((2048 - free)) 2> /dev/null
     out=$("$SOLVE" run "$SCENE" --out "$T/disk/r" "${run_args[@]}" 2>&1)
