@@ -53,6 +53,8 @@ set_tests_properties(cli.contract PROPERTIES TIMEOUT 300)
 add_test(NAME cli.scene_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scene_input.sh $<TARGET_FILE:pendular-solve> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.scene_input PROPERTIES TIMEOUT 120)
+# Faults: concurrent runs, full disks, kills, read-only --out (tests/faults).
+add_subdirectory(faults)
 
 if(PENDULAR_BUILD_BRIDGE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bridge/CMakeLists.txt)
   add_subdirectory(bridge)
