@@ -236,12 +236,9 @@ AccuracyRun read_accuracy_run(const std::string& path, const RunOptions& options
   AccuracyRun run;
   run.summary = summarise_run(path, options);
   const runfile::RunReader r(path);
-  const std::string origin = "'" + path + "' attribute 'scene'";
-  run.scene = SceneText(h5::read_attr_string(r.root(), "scene"), origin).values();
-  for (const std::string& stage : r.stages()) {
-    const h5::Handle g = h5::group(r.file(), "/stages/" + stage, false);
-    run.wall_seconds += h5::read_attr_double(g.get(), "wall_seconds");
-  }
+  run.scene = SceneText(r.scene(), "'" + path + "' attribute 'scene'").values();
+  for (const runfile::StageRecord& stage : r.stage_records())
+    run.wall_seconds += stage.wall_seconds;
   return run;
 }
 

@@ -15,16 +15,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// The triaxial column `name`, refused by file, dataset and row if any value is not finite.
-const std::vector<double>& finite_column(const StageSeries& t, const std::string& name) {
-  const std::vector<double>& v = t.at(name);
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i]))
-      throw InputError("'" + t.run_path + "' dataset /series/" + name + ": non-finite value " +
-                       std::to_string(v[i]) + " in triaxial row " + std::to_string(i));
-  return v;
-}
-
 double smoothed_at(const std::vector<double>& v, std::size_t window, std::size_t row) {
   return centred_moving_average(v, window)[row];
 }
@@ -51,9 +41,7 @@ RunSummary summarise_run(const std::string& path, const RunOptions& o) {
     throw InputError("'" + path + "' attribute 'status' is '" + out.status +
                      "': only completed (or step_limit) runs are post-processed");
 
-  const std::string origin = "'" + path + "' attribute 'scene'";
-  if (!h5::has_attr(r.root(), "scene")) throw InputError(origin + " is missing");
-  const SceneText scene(h5::read_attr_string(r.root(), "scene"), origin);
+  const SceneText scene(r.scene(), "'" + path + "' attribute 'scene'");
   out.confinement = scene.number("loading.confinement");
 
   const StageSeries t = read_stage(r, "triaxial");
@@ -69,7 +57,7 @@ RunSummary summarise_run(const std::string& path, const RunOptions& o) {
       std::find(stages.begin(), stages.end(), "suction_path") != stages.end();
   if (scene.has_section("capillary")) {
     double suction = 0.0;
-    if (t.columns.count("suction")) suction = finite_column(t, "suction").front();
+    if (t.columns.count("suction")) suction = t.at("suction").front();
     if (wetting_stage || suction != 0.0) {
       out.key.state = "wet";
       out.key.suction = suction != 0.0 ? suction : scene.number("capillary.suction");
@@ -78,13 +66,13 @@ RunSummary summarise_run(const std::string& path, const RunOptions& o) {
   }
 
   const std::size_t w = o.window;
-  const auto& q = finite_column(t, "q");
-  const auto& eps1 = finite_column(t, "eps1");
-  const auto& eps_v = finite_column(t, "eps_v");
-  const auto& s1 = finite_column(t, "sigma1");
-  const auto& s2 = finite_column(t, "sigma2");
-  const auto& s3 = finite_column(t, "sigma3");
-  const auto& p = finite_column(t, "p");
+  const auto& q = t.at("q");
+  const auto& eps1 = t.at("eps1");
+  const auto& eps_v = t.at("eps_v");
+  const auto& s1 = t.at("sigma1");
+  const auto& s2 = t.at("sigma2");
+  const auto& s3 = t.at("sigma3");
+  const auto& p = t.at("p");
   out.eps1_end = eps1.back();
 
   // Residual q: rows in the last fraction of the axial-strain range of the test.
@@ -98,9 +86,9 @@ RunSummary summarise_run(const std::string& path, const RunOptions& o) {
   out.peak_found = pk.found;
   const bool wet = out.key.state == "wet";
   if (wet) {
-    out.sr_start = finite_column(t, "saturation").front();
-    out.km_start = finite_column(t, "menisci_per_particle").front();
-    finite_column(t, "mean_capillary_force");
+    out.sr_start = t.at("saturation").front();
+    out.km_start = t.at("menisci_per_particle").front();
+    t.at("mean_capillary_force"); // needed at the peak: refused before work if absent
   } else {
     out.sr_start = out.km_start = nan;
   }

@@ -57,10 +57,10 @@ struct RunSummary {
   double fcap_peak = 0.0;               // N, mean capillary force at peak
 };
 
-/// Reads and reduces one run. Throws InputError (or h5::Error from the reader: not HDF5,
-/// not a run file, unknown format_version) naming the file and dataset for bad input: no
-/// triaxial stage, a missing column, a malformed scene, a failed or unfinished run, fewer
-/// than 2 triaxial rows, non-finite values in the columns used.
+/// Reads and reduces one run. Throws InputError (or an h5::Error from the reader: not HDF5,
+/// not a run file, unknown format_version, a file that breaks the schema, see
+/// runfile/run_reader.hpp) naming the file and dataset for bad input: no triaxial stage, a
+/// missing column, a malformed scene, a failed or unfinished run, fewer than 2 triaxial rows.
 RunSummary summarise_run(const std::string& path, const RunOptions& options);
 
 } // namespace pendular::post

@@ -12,16 +12,17 @@ const std::vector<double>& StageSeries::at(const std::string& name) const {
 
 StageSeries read_stage(const runfile::RunReader& run, const std::string& stage) {
   int index = -1;
-  for (const std::string& s : run.stages()) // "NN_name"
-    if (s.size() > 3 && s.substr(3) == stage) index = std::stoi(s.substr(0, 2));
+  for (const runfile::StageRecord& s : run.stage_records()) // in index order: the last wins
+    if (s.name == stage) index = s.index;
   if (index < 0) throw InputError("'" + run.path() + "' has no stage '" + stage + "'");
-  const std::vector<double> stage_col = run.series("stage");
+  // Checked: equal lengths, 1-D, finite where the run's status says so, stage indices.
+  const runfile::Table t = run.series_table();
+  const std::vector<double>& stage_col = t.at("stage");
   StageSeries out;
   out.run_path = run.path();
-  for (const std::string& name : run.series_columns()) {
-    const std::vector<double> all = run.series(name);
+  for (const auto& [name, all] : t.columns) {
     std::vector<double>& dst = out.columns[name];
-    for (std::size_t i = 0; i < all.size() && i < stage_col.size(); ++i)
+    for (std::size_t i = 0; i < t.rows; ++i)
       if (stage_col[i] == index) dst.push_back(all[i]);
   }
   if (out.size() == 0)

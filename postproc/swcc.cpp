@@ -15,8 +15,7 @@ const std::vector<std::string>& swcc_columns() {
 
 std::vector<Record> swcc_rows(const std::string& run_path) {
   const runfile::RunReader run(run_path);
-  const SceneText scene(h5::read_attr_string(run.root(), "scene"),
-                        "'" + run_path + "' attribute 'scene'");
+  const SceneText scene(run.scene(), "'" + run_path + "' attribute 'scene'");
   if (!scene.has_section("capillary"))
     throw InputError("'" + run_path +
                      "' is a dry run (no [capillary] section): a suction path "
@@ -25,12 +24,11 @@ std::vector<Record> swcc_rows(const std::string& run_path) {
     throw InputError("'" + run_path +
                      "' has no /suction_path group: allowed: runs with a "
                      "suction_path stage");
-  const h5::Handle path = h5::group(run.file(), "/suction_path", false);
-  const auto column = [&](const char* name) { return h5::read_doubles(path.get(), name); };
-  const auto suction = column("suction"), sr = column("saturation"),
-             km = column("menisci_per_particle"), nm = column("menisci"),
-             force = column("mean_capillary_force"), fused = column("fused_menisci"),
-             porosity = column("porosity");
+  const runfile::Table path = run.suction_path(); // checked: equal lengths, 1-D, finite
+  const auto& suction = path.at("suction");
+  const auto &sr = path.at("saturation"), &km = path.at("menisci_per_particle"),
+             &nm = path.at("menisci"), &force = path.at("mean_capillary_force"),
+             &fused = path.at("fused_menisci"), &porosity = path.at("porosity");
   const std::string branch = scene.string("capillary.branch");
   std::vector<Record> rows;
   for (std::size_t i = 0; i < suction.size(); ++i)

@@ -31,25 +31,17 @@ template <typename F> auto mapped(const fs::path& file, const std::string& what,
   }
 }
 
-// Opens the file; RunReader checks the root attribute format_version.
+// Opens the file; RunReader checks the root attributes (format_version, status).
 RunReader open_run_file(const fs::path& file) {
   if (!fs::exists(file)) fail(file, "no such file");
-  h5::File f;
   try {
-    f = h5::File::open_read(file.string());
-  } catch (const h5::Error&) {
-    fail(file, "not an HDF5 file (cannot open)");
-  }
-  if (!h5::has_attr(f.id(), "format_version"))
-    fail(file, "root attribute 'format_version' is missing; not a pendular run file?");
-  try {
-    return RunReader(std::move(f));
+    return RunReader(file.string());
   } catch (const runfile::FormatVersionError& e) {
     fail(file, "format_version " + std::to_string(e.found) +
                    " is not supported (this reader knows " +
                    std::to_string(runfile::kFormatVersion) + ")");
-  } catch (const h5::Error& e) {
-    fail(file, "root attribute 'format_version' is not an integer (" + std::string(e.what()) + ")");
+  } catch (const h5::Error& e) { // names the file, the attribute and what was expected
+    throw InputError(e.what());
   }
 }
 
@@ -126,30 +118,14 @@ std::array<double, 3> read_box_corner(const fs::path& file, hid_t g, const std::
   return {v[0], v[1], v[2]};
 }
 
-void require_attribute(const fs::path& file, hid_t g, const std::string& where,
-                       const std::string& name) {
-  if (!h5::has_attr(g, name)) fail(file, "attribute " + where + "@" + name + " is missing");
-}
-
-std::int64_t read_int_attribute(const fs::path& file, hid_t g, const std::string& where,
-                                const std::string& name) {
-  require_attribute(file, g, where, name);
-  return mapped(file, "attribute " + where + "@" + name + " cannot be read as a number",
-                [&] { return h5::read_attr_int(g, name); });
-}
-
-double read_double_attribute(const fs::path& file, hid_t g, const std::string& where,
-                             const std::string& name) {
-  require_attribute(file, g, where, name);
-  return mapped(file, "attribute " + where + "@" + name + " cannot be read as a number",
-                [&] { return h5::read_attr_double(g, name); });
-}
-
-std::string read_string_attribute(const fs::path& file, hid_t g, const std::string& where,
-                                  const std::string& name) {
-  require_attribute(file, g, where, name);
-  return mapped(file, "attribute " + where + "@" + name + " cannot be read as a string",
-                [&] { return h5::read_attr_string(g, name); });
+// Attributes through the run-file library's checked readers (present, one value, the
+// right kind); its refusals name the file and the attribute.
+template <typename F> auto checked(F&& read) {
+  try {
+    return read();
+  } catch (const h5::Error& e) {
+    throw InputError(e.what());
+  }
 }
 
 std::string snapshot_path(const std::string& name) {
@@ -179,7 +155,8 @@ std::vector<std::string> list_snapshots(const fs::path& run_file) {
     } catch (const h5::Error&) {
       continue; // not a group: not a snapshot
     }
-    by_step.emplace_back(read_int_attribute(run_file, s.get(), snapshot_path(name), "step"), name);
+    by_step.emplace_back(
+        checked([&] { return run.int_attr(s.get(), snapshot_path(name), "step"); }), name);
   }
   std::sort(by_step.begin(), by_step.end());
   std::vector<std::string> names;
@@ -206,9 +183,9 @@ Snapshot read_snapshot(const fs::path& run_file, const std::string& name) {
 
   Snapshot s;
   s.name = name;
-  s.step = read_int_attribute(run_file, g, where, "step");
-  s.time = read_double_attribute(run_file, g, where, "time");
-  s.stage = read_string_attribute(run_file, g, where, "stage");
+  s.step = checked([&] { return run.int_attr(g, where, "step"); });
+  s.time = checked([&] { return run.number_attr(g, where, "time"); });
+  s.stage = checked([&] { return run.string_attr(g, where, "stage"); });
 
   s.position = read_vec3(run_file, g, where, "position");
   const std::size_t n = s.position.size();
@@ -255,27 +232,13 @@ Snapshot read_snapshot(const fs::path& run_file, const std::string& name) {
 Series read_series(const fs::path& run_file) {
   h5::QuietErrors quiet;
   const RunReader run = open_run_file(run_file);
-  const std::string where = runfile::kSeriesGroup;
-  const h5::Handle g = open_group(run_file, run, where);
+  // Checked by the run-file library: equal-length 1-D numeric columns, step/time/stage,
+  // finite values in a finished run, stage indices naming a stage.
+  runfile::Table t = checked([&] { return run.series_table(); });
   Series s;
   s.source = run_file.string();
-  std::string first;
-  // RunReader::series() would flatten a 2-D column; read_dataset checks the shape.
-  for (const auto& name : run.series_columns()) {
-    std::size_t rows = 0;
-    auto v = read_dataset<double>(run_file, g.get(), where, name, 0, rows);
-    if (first.empty()) {
-      first = name;
-      s.rows = rows;
-    } else if (rows != s.rows) {
-      fail(run_file, "series columns differ in length: " + where + "/" + name + " has " +
-                         std::to_string(rows) + " rows, " + where + "/" + first + " has " +
-                         std::to_string(s.rows));
-    }
-    s.columns.emplace(name, std::move(v));
-  }
-  if (s.columns.empty()) fail(run_file, "group /series holds no dataset");
-  if (s.rows == 0) fail(run_file, "group /series is empty (0 rows)");
+  s.rows = t.rows;
+  s.columns = std::move(t.columns);
   return s;
 }
 

@@ -60,8 +60,12 @@ inline Result shell(const std::string& command) {
   return r;
 }
 
+// Paths here have no quote in them (temp_directory_path and fixed names).
 inline std::string sh_quote(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string s = "'"; // appended, not "'" + ...: GCC 12 warns falsely (-Wrestrict) on that
+  s += p.string();
+  s += '\'';
+  return s;
 }
 
 class RealRuns : public ::testing::Test {

@@ -187,10 +187,10 @@ TEST_F(RealRuns, TruncatedAndNonHdf5FilesAreRefusedByEveryCommand) {
   const fs::path text = RealRuns::dir / "malformed" / "text" / "run.h5";
   fs::create_directories(text.parent_path());
   std::ofstream(text) << "not HDF5\n";
-  expect_every_command_refuses(text, {"not HDF5"});
+  expect_every_command_refuses(text, {"not an HDF5 file"});
   const fs::path cut = damaged_copy(RealRuns::dir / "malformed", run("dry"), "truncated");
   fs::resize_file(cut, fs::file_size(cut) / 2);
-  expect_every_command_refuses(cut, {"not HDF5"});
+  expect_every_command_refuses(cut, {"not an HDF5 file"});
 }
 
 // swcc reads /suction_path, which has the same rules as /series: a short column is refused.

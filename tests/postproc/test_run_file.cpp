@@ -142,7 +142,7 @@ TEST_F(RealRuns, UnfinishedRunAndNonRunFilesAreRefused) {
   const fs::path text = dir / "text" / "run.h5";
   fs::create_directories(text.parent_path());
   std::ofstream(text) << "not HDF5\n";
-  expect_refused(text.string(), {text.string(), "not HDF5"});
+  expect_refused(text.string(), {text.string(), "not an HDF5 file"});
   // A run without a triaxial stage (its stage group removed from a copy).
   const fs::path g = damaged_copy(dir, run("dry"), "stage");
   {

@@ -68,6 +68,7 @@ void write_run_file(const std::filesystem::path& file,
   const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw std::runtime_error("fixture: cannot create " + file.string());
   write_scalar_attribute(f, "format_version", H5T_STD_I64LE, H5T_NATIVE_LONG, format_version);
+  write_string_attribute(f, "status", "completed");
 
   const hid_t snaps = H5Gcreate2(f, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   for (const auto& s : snapshots) {
@@ -101,10 +102,30 @@ void write_run_file(const std::filesystem::path& file,
   H5Gclose(snaps);
 
   if (!series.empty()) {
+    // The row identity every run has (step, time, stage 0 unless given) and the stage's
+    // group, so that the file passes the reader's checks of /series and /stages.
+    const std::size_t rows = series.begin()->second.size();
+    std::map<std::string, std::vector<double>> all = series;
+    for (const char* c : {"step", "time", "stage"}) all.emplace(c, std::vector<double>(rows, 0.0));
     const hid_t g = H5Gcreate2(f, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    for (const auto& [name, v] : series)
+    for (const auto& [name, v] : all)
       write_array(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), v.size(), 0);
     H5Gclose(g);
+    std::set<int> indices;
+    for (double k : all.at("stage")) indices.insert(static_cast<int>(k));
+    const hid_t stages = H5Gcreate2(f, "stages", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    for (int k : indices) {
+      const std::string name = (k < 10 ? "0" : "") + std::to_string(k) + "_triaxial";
+      const hid_t st = H5Gcreate2(stages, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      write_string_attribute(st, "name", "triaxial");
+      for (const char* a : {"start_step", "steps", "threads"})
+        write_scalar_attribute(st, a, H5T_STD_I64LE, H5T_NATIVE_INT64, std::int64_t(1));
+      for (const char* a : {"simulated_time", "wall_seconds"})
+        write_scalar_attribute(st, a, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1.0);
+      write_string_attribute(st, "end", "completed");
+      H5Gclose(st);
+    }
+    H5Gclose(stages);
   }
   H5Fclose(f);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Writes small run.h5 files with the HDF5 C API, in the layout the solver writes
-// (root @format_version, /snapshots/<name>, /series), so that the renderer's tests do not
-// depend on the solver.
+// (root @format_version and @status = "completed", /snapshots/<name>, /series with step,
+// time and stage columns added when absent, a /stages group per stage index), so that the
+// renderer's tests do not depend on the solver.
 
 #include <array>
 #include <cstdint>

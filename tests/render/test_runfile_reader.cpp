@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <hdf5.h>
+
+#include <cmath>
 #include <fstream>
+#include <limits>
 
 using namespace pendular::render;
 using namespace pendular::render::test;
@@ -119,7 +123,56 @@ TEST(RunfileReader, UnequalSeriesLengthsAreRefused) {
   const auto dir = fresh_directory("reader-ragged");
   write_run_file(dir / "run.h5", {two_bridge_snapshot()},
                  {{"eps1", {0, 0.01, 0.02}}, {"q", {0, 5e4}}});
-  expect_input_error([&] { read_series(dir / "run.h5"); }, "differ in length");
+  expect_input_error([&] { read_series(dir / "run.h5"); },
+                     "dataset /series/q has 2 rows, /series/step has 3");
+}
+
+namespace {
+// Rewrites the root attribute `status` of a fixture file (a fixed-length string).
+void set_status(const std::filesystem::path& file, const std::string& status) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  if (H5Aexists(f, "status") > 0) {
+    EXPECT_GE(H5Adelete(f, "status"), 0);
+  }
+  if (!status.empty()) {
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, status.size());
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(f, "status", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    EXPECT_GE(H5Awrite(a, type, status.data()), 0);
+    H5Aclose(a), H5Sclose(space), H5Tclose(type);
+  }
+  H5Fclose(f);
+}
+} // namespace
+
+// A completed run holds finite values only (the solver stops at the first non-finite
+// state), so a NaN in one is a damaged file; a failed run may end in one, and is drawn.
+TEST(RunfileReader, NonFiniteValueRefusedInACompletedRunOnly) {
+  const auto dir = fresh_directory("reader-nan");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  write_run_file(dir / "run.h5", {two_bridge_snapshot()},
+                 {{"eps1", {0, 0.01, 0.02}}, {"q", {0, 5e4, nan}}});
+  expect_input_error([&] { read_series(dir / "run.h5"); },
+                     "dataset /series/q row 2: nan is not finite (a completed run holds only "
+                     "finite values)");
+  set_status(dir / "run.h5", "failed");
+  EXPECT_TRUE(std::isnan(read_series(dir / "run.h5").column("q")[2]));
+}
+
+// The root attribute status is required, and one of the four the solver writes.
+TEST(RunfileReader, MissingOrUnknownStatusIsRefused) {
+  const auto dir = fresh_directory("reader-status");
+  write_run_file(dir / "run.h5", {two_bridge_snapshot()}, {{"q", {0, 5e4}}});
+  set_status(dir / "run.h5", "");
+  expect_input_error([&] { read_series(dir / "run.h5"); }, "attribute /@status is missing");
+  expect_input_error([&] { read_snapshot(dir / "run.h5", "drying"); },
+                     "attribute /@status is missing");
+  set_status(dir / "run.h5", "done");
+  expect_input_error([&] { read_series(dir / "run.h5"); },
+                     "attribute /@status is 'done'; expected running, completed, step_limit or "
+                     "failed");
 }
 
 TEST(RunfileReader, NotAFileOrNotHdf5) {
