@@ -56,6 +56,7 @@ struct Case {
   std::string name;
   Edit edit;
   std::vector<std::string> expect; // in the message, besides the file's path
+  bool whole_file = false;         // the root is damaged: refused by readers of snapshots too
 };
 
 std::string triaxial_stage(hid_t file) {
@@ -121,13 +122,15 @@ std::vector<Case> cases() {
          h5::Handle root = h5::group(f, "/", false);
          h5::write_attr(root.get(), "status", std::int64_t(1));
        },
-       {"attribute /@status", "expected a string"}},
+       {"attribute /@status", "expected a string"},
+       true},
       {"format_version_array",
        [](hid_t f) {
          h5::Handle root = h5::group(f, "/", false);
          write_int_array_attr(root.get(), "format_version");
        },
-       {"attribute /@format_version", "3 values", "expected one"}},
+       {"attribute /@format_version", "3 values", "expected one"},
+       true},
       {"stage_without_wall_seconds",
        [](hid_t f) {
          const std::string g = "/stages/" + triaxial_stage(f);
@@ -145,7 +148,9 @@ fs::path damaged(const std::string& source, const Case& c) {
 }
 
 // Every reading command on `file`: status 2, the file and every `expect` named, no output.
-void expect_every_command_refuses(const fs::path& file, const std::vector<std::string>& expect) {
+// `whole_file`: pendular-render network too, which reads a snapshot, not the series.
+void expect_every_command_refuses(const fs::path& file, const std::vector<std::string>& expect,
+                                  bool whole_file) {
   const fs::path out = file.parent_path() / "out";
   const std::string f = sh_quote(file);
   std::vector<std::pair<std::string, fs::path>> commands = {
@@ -161,6 +166,9 @@ void expect_every_command_refuses(const fs::path& file, const std::vector<std::s
   commands.push_back(
       {std::string(PENDULAR_RENDER) + " curves " + f + " --x eps1 --y q --out " + sh_quote(png),
        png});
+  if (whole_file)
+    commands.push_back(
+        {std::string(PENDULAR_RENDER) + " network " + f + " --out " + sh_quote(png), png});
 #endif
   for (const auto& [command, output] : commands) {
     SCOPED_TRACE(command);
@@ -178,7 +186,7 @@ void expect_every_command_refuses(const fs::path& file, const std::vector<std::s
 TEST_F(RealRuns, MalformedSeriesStagesAndAttributesAreRefusedByEveryCommand) {
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
-    expect_every_command_refuses(damaged(run("dry"), c), c.expect);
+    expect_every_command_refuses(damaged(run("dry"), c), c.expect, c.whole_file);
   }
 }
 
@@ -187,10 +195,10 @@ TEST_F(RealRuns, TruncatedAndNonHdf5FilesAreRefusedByEveryCommand) {
   const fs::path text = RealRuns::dir / "malformed" / "text" / "run.h5";
   fs::create_directories(text.parent_path());
   std::ofstream(text) << "not HDF5\n";
-  expect_every_command_refuses(text, {"not an HDF5 file"});
+  expect_every_command_refuses(text, {"not an HDF5 file"}, true);
   const fs::path cut = damaged_copy(RealRuns::dir / "malformed", run("dry"), "truncated");
   fs::resize_file(cut, fs::file_size(cut) / 2);
-  expect_every_command_refuses(cut, {"not an HDF5 file"});
+  expect_every_command_refuses(cut, {"not an HDF5 file"}, true);
 }
 
 // swcc reads /suction_path, which has the same rules as /series: a short column is refused.
