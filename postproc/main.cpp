@@ -34,17 +34,27 @@ using namespace pendular;
 
 int summary(const std::string& sample, const std::vector<std::string>& runs,
             const post::RunOptions& o) {
+  // Every file read and checked before the first line is printed: a refusal prints no table.
+  std::optional<post::StageSeries> compaction;
   if (!sample.empty()) {
-    runfile::RunReader r(sample);
-    const post::StageSeries c = post::read_stage(r, "compact");
+    const runfile::RunReader r(sample);
+    if (!r.finished())
+      throw post::InputError("'" + sample + "' attribute 'status' is '" + r.status() +
+                             "': only completed (or step_limit) runs are post-processed");
+    compaction = post::read_stage(r, "compact");
+  }
+  std::vector<post::RunSummary> summaries;
+  for (const std::string& path : runs) summaries.push_back(post::summarise_run(path, o));
+  if (compaction) {
+    const post::StageSeries& c = *compaction;
     std::printf("sample %s: porosity after compaction %.4f (σ = %.4g kPa, coordination %.2f)\n",
                 sample.c_str(), c.at("porosity").back(), c.at("p").back() / 1e3,
                 c.at("coordination").back());
   }
   std::printf("%-48s %-16s %10s %10s %8s %8s %7s\n", "run", "group", "sigma3_kPa", "qpeak_kPa",
               "eps1", "phi_deg", "peak");
-  for (const std::string& path : runs) {
-    const post::RunSummary p = post::summarise_run(path, o);
+  for (const post::RunSummary& p : summaries) {
+    const std::string& path = p.path;
     const double phi =
         std::asin((p.sigma1_peak - p.sigma3_peak) / (p.sigma1_peak + p.sigma3_peak)) * 180 /
         std::numbers::pi;

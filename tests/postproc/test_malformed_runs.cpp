@@ -71,7 +71,7 @@ std::vector<Case> cases() {
       {"short_eps1",
        [](hid_t f) {
          std::vector<double> v = column(f, "eps1");
-         v.resize(v.size() - 3);
+         v.resize(10); // of some 600: reads far past its end
          replace(f, "/series/eps1",
                  [&] { h5::write_dataset(f, "/series/eps1", v.data(), {v.size()}); });
        },
@@ -155,6 +155,9 @@ void expect_every_command_refuses(const fs::path& file, const std::vector<std::s
   const std::string f = sh_quote(file);
   std::vector<std::pair<std::string, fs::path>> commands = {
       {std::string(PENDULAR_POST) + " summary " + f, ""},
+      {std::string(PENDULAR_POST) + " summary --sample " + f + " " +
+           sh_quote(RealRuns::dir / "dry" / "run.h5"),
+       ""},
       {std::string(PENDULAR_POST) + " envelope " + f + " " + f, ""},
       {std::string(PENDULAR_POST) + " campaign " + f + " --out " + sh_quote(out), out},
       {std::string(PENDULAR_POST) + " accuracy " + f + " --reference " + f + " --out " +
@@ -180,6 +183,7 @@ void expect_every_command_refuses(const fs::path& file, const std::vector<std::s
       EXPECT_FALSE(fs::exists(output)) << output;
     }
     EXPECT_EQ(r.output.find("Segmentation"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("sigma3_kPa"), std::string::npos) << "a table before the refusal";
   }
 }
 
