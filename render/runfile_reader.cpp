@@ -7,6 +7,7 @@
 #include "runfile/schema.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <type_traits>
 #include <utility>
 
@@ -71,6 +72,12 @@ std::vector<T> read_dataset(const fs::path& file, hid_t g, const std::string& wh
     fail(file, "dataset " + full + " has the wrong shape (expected " +
                    (cols == 0 ? std::string("1-D") : "N x " + std::to_string(cols)) + ")");
   rows = static_cast<std::size_t>(dims[0]);
+  // A snapshot is a state the solver checked to be finite: anything else is a damaged file.
+  if constexpr (std::is_same_v<T, double>)
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (!std::isfinite(out[i]))
+        fail(file, "dataset " + full + " row " + std::to_string(cols ? i / cols : i) +
+                       " is not finite (a snapshot holds finite values only)");
   return out;
 }
 

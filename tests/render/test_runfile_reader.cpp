@@ -109,6 +109,22 @@ TEST(RunfileReader, OutOfRangePairIsRefused) {
   expect_input_error([&] { read_snapshot(dir / "run.h5", "drying"); }, "particle 7 of 3");
 }
 
+// A snapshot holds a state the solver checked to be finite: a NaN centre or force is a
+// damaged file, refused (it used to be handed to the picture).
+TEST(RunfileReader, NonFiniteSnapshotValueIsRefused) {
+  const auto dir = fresh_directory("reader-snapshot-nan");
+  auto s = two_bridge_snapshot();
+  s.position[1][2] = std::numeric_limits<double>::quiet_NaN();
+  write_run_file(dir / "run.h5", {s});
+  expect_input_error([&] { read_snapshot(dir / "run.h5", "drying"); },
+                     "dataset /snapshots/drying/position row 1 is not finite");
+  s = two_bridge_snapshot();
+  s.meniscus_force[0] = std::numeric_limits<double>::infinity();
+  write_run_file(dir / "run.h5", {s});
+  expect_input_error([&] { read_snapshot(dir / "run.h5", "drying"); },
+                     "dataset /snapshots/drying/meniscus_force row 0 is not finite");
+}
+
 TEST(RunfileReader, SeriesColumnsAndMissingColumn) {
   const auto dir = fresh_directory("reader-series");
   write_run_file(dir / "run.h5", {two_bridge_snapshot()},
