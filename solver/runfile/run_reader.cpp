@@ -121,7 +121,7 @@ namespace {
 // The attribute, checked to exist and to hold one value; its type class through `c`.
 h5::Handle open_single(hid_t obj, const std::string& file, const std::string& where,
                        const std::string& name, H5T_class_t& c) {
-  const std::string at = "attribute " + (where == "/" ? "/" : where) + "@" + name;
+  const std::string at = "attribute " + where + "@" + name;
   if (!h5::has_attr(obj, name)) throw SchemaError("'" + file + "' " + at + " is missing");
   h5::Handle a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
   if (!a.valid()) throw SchemaError("'" + file + "' " + at + " cannot be opened");
@@ -142,7 +142,7 @@ std::int64_t RunReader::int_attr(hid_t obj, const std::string& where,
   open_single(obj, path(), where, name, c);
   if (c != H5T_INTEGER)
     refuse("attribute " + where + "@" + name + " holds " + class_name(c) + "; expected an integer");
-  return h5::read_attr_int(obj, name);
+  return read_or_refuse(where, name, [&] { return h5::read_attr_int(obj, name); });
 }
 
 double RunReader::number_attr(hid_t obj, const std::string& where, const std::string& name) const {
@@ -150,7 +150,7 @@ double RunReader::number_attr(hid_t obj, const std::string& where, const std::st
   open_single(obj, path(), where, name, c);
   if (c != H5T_INTEGER && c != H5T_FLOAT)
     refuse("attribute " + where + "@" + name + " holds " + class_name(c) + "; expected a number");
-  return h5::read_attr_double(obj, name);
+  return read_or_refuse(where, name, [&] { return h5::read_attr_double(obj, name); });
 }
 
 std::string RunReader::string_attr(hid_t obj, const std::string& where,
@@ -159,7 +159,7 @@ std::string RunReader::string_attr(hid_t obj, const std::string& where,
   open_single(obj, path(), where, name, c);
   if (c != H5T_STRING)
     refuse("attribute " + where + "@" + name + " holds " + class_name(c) + "; expected a string");
-  return h5::read_attr_string(obj, name);
+  return read_or_refuse(where, name, [&] { return h5::read_attr_string(obj, name); });
 }
 
 std::vector<StageRecord> RunReader::stage_records() const {

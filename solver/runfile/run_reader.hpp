@@ -103,6 +103,15 @@ private:
   /// The group's table; `identity` are the columns every row has, finite in any file.
   Table table(const std::string& group, const std::vector<std::string>& identity) const;
   [[noreturn]] void refuse(const std::string& what) const;
+  /// `read()`, its h5::Error (a value HDF5 cannot convert) refused naming the attribute.
+  template <typename F>
+  auto read_or_refuse(const std::string& where, const std::string& name, F&& read) const {
+    try {
+      return read();
+    } catch (const h5::Error& e) {
+      refuse("attribute " + where + "@" + name + " cannot be read (" + e.what() + ")");
+    }
+  }
 
   h5::File file_;
   h5::Handle root_;
