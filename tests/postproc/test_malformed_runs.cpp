@@ -1,11 +1,12 @@
 // Malformed run files through every command that reads them. Each case is a copy of a real
 // run (real_runs.hpp) damaged in one way; pendular-post (summary, envelope, campaign,
-// accuracy; swcc for the suction path) and pendular-render (curves, when it is built) must
-// refuse it with exit status 2 and a message naming the file, the dataset or attribute and
-// what was expected, and write no output. Before the shared validation (RunReader's
-// series_table, stage_records and checked attributes) a short column segfaulted
-// summary/campaign/envelope, a 2-D q gave a wrong peak with exit 0 and a stage index
-// naming no stage dropped rows silently.
+// accuracy; swcc for the suction path) and pendular-render (curves; network when the root
+// is damaged; when it is built) must refuse it with exit status 2 and a message naming the
+// file, the dataset or attribute and what was expected, and write no output. Unchecked,
+// these faults crash (a column read past its end, an array attribute read into a scalar:
+// exit 139) or give wrong results with exit 0 (a 2-D q read flattened finds no peak, rows
+// of a stage index naming no stage are dropped, a short /suction_path column is read past
+// its end).
 #include "real_runs.hpp"
 #include "runfile/h5file.hpp"
 #include <functional>
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 
 using Edit = std::function<void(hid_t file)>;
 
-// Replaces dataset `path` by a new one made by `make(file, path)`.
+// Replaces dataset `path` by the one `make` writes.
 void replace(hid_t file, const std::string& path, const std::function<void()>& make) {
   ASSERT_GE(H5Ldelete(file, path.c_str(), H5P_DEFAULT), 0) << path;
   make();
