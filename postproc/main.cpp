@@ -69,11 +69,13 @@ int summary(const std::string& sample, const std::vector<std::string>& runs,
 // the fit (issue 6: flagged, never given their last value).
 int envelope(const std::vector<std::string>& runs, const post::RunOptions& o,
              const double* fixed_phi) {
-  std::vector<std::string> used;
+  std::vector<post::RunSummary> summaries; // every file checked before anything is printed
+  for (const std::string& path : runs) summaries.push_back(post::summarise_run(path, o));
+  std::vector<std::string> used, excluded;
   std::vector<post::PeakState> states;
   std::optional<post::GroupKey> key;
-  for (const std::string& path : runs) {
-    const post::RunSummary p = post::summarise_run(path, o);
+  for (const post::RunSummary& p : summaries) {
+    const std::string& path = p.path;
     if (key && !(*key == p.key))
       throw post::InputError("envelope: '" + path + "' is in group '" + p.key.label() +
                              "', the runs before it in group '" + key->label() +
@@ -81,7 +83,7 @@ int envelope(const std::vector<std::string>& runs, const post::RunOptions& o,
                              "groups runs itself)");
     key = p.key;
     if (!p.peak_found) {
-      std::printf("excluded %s: no peak (still hardening at the end of the test)\n", path.c_str());
+      excluded.push_back(path);
       continue;
     }
     used.push_back(path);
@@ -91,6 +93,8 @@ int envelope(const std::vector<std::string>& runs, const post::RunOptions& o,
   const post::EnvelopeFit f = post::fit_mohr_coulomb(states);
   std::optional<post::FixedPhiFit> g;
   if (fixed_phi) g = post::fit_cohesion_fixed_phi(states, *fixed_phi);
+  for (const std::string& path : excluded)
+    std::printf("excluded %s: no peak (still hardening at the end of the test)\n", path.c_str());
   std::printf("group: %s\n", key->label().c_str());
   std::printf("%-48s %10s %10s %10s %10s %12s\n", "run", "sigma3_kPa", "sigma1_kPa", "s_kPa",
               "t_kPa", "residual_kPa");

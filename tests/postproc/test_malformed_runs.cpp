@@ -7,6 +7,7 @@
 // exit 139) or give wrong results with exit 0 (a 2-D q read flattened finds no peak, rows
 // of a stage index naming no stage are dropped, a short /suction_path column is read past
 // its end).
+#include "postproc/run_summary.hpp"
 #include "real_runs.hpp"
 #include "runfile/h5file.hpp"
 #include <functional>
@@ -193,6 +194,27 @@ TEST_F(RealRuns, MalformedSeriesStagesAndAttributesAreRefusedByEveryCommand) {
     SCOPED_TRACE(c.name);
     expect_every_command_refuses(damaged(run("dry"), c), c.expect, c.whole_file);
   }
+}
+
+// envelope prints nothing before a refusal: not the runs it excludes (no peak) when a
+// later file is refused.
+TEST_F(RealRuns, EnvelopePrintsNothingBeforeARefusal) {
+  const Case hardening{"hardening",
+                       [](hid_t f) {
+                         std::vector<double> q = column(f, "q"); // rising to the end: no peak
+                         for (std::size_t i = 0; i < q.size(); ++i) q[i] = double(i);
+                         replace(f, "/series/q",
+                                 [&] { h5::write_dataset(f, "/series/q", q.data(), {q.size()}); });
+                       },
+                       {}};
+  const fs::path no_peak = damaged(run("dry"), hardening);
+  const post::RunSummary alone = post::summarise_run(no_peak.string(), {});
+  EXPECT_FALSE(alone.peak_found); // the case is real: envelope excludes this run
+  const fs::path bad = damaged(run("dry"), cases().front());
+  const Result r =
+      shell(std::string(PENDULAR_POST) + " envelope " + sh_quote(no_peak) + " " + sh_quote(bad));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output.find("excluded"), std::string::npos) << r.output;
 }
 
 // Not HDF5 at all, and an HDF5 file cut in half (what a full disk or a killed copy leaves).
