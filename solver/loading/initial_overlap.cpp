@@ -1,5 +1,6 @@
 #include "loading/initial_overlap.hpp"
 #include "engine/neighbour_grid.hpp"
+#include "loading/physical_checks.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -79,8 +80,8 @@ std::string check_initial_state(const Particles& p, const WallBox& walls) {
     if (!p.angular_velocity[i].allFinite()) return who + " has a non-finite angular velocity";
   }
   const LargestOverlap w = largest_overlap(p, walls);
-  if (w.relative <= kMaxInitialOverlap) return "";
-  return describe(w) + ": allowed: overlaps up to " + fmt("%g", 100 * kMaxInitialOverlap) +
+  if (w.relative <= kMaxRunOverlap) return "";
+  return describe(w) + ": allowed: overlaps up to " + fmt("%g", 100 * kMaxRunOverlap) +
          "% (docs/physics.md, \"Initial overlaps\")";
 }
 

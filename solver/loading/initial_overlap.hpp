@@ -1,11 +1,14 @@
 #pragma once
-// The initial-state rule (issue 8, docs/physics.md "Initial overlaps"): a state the run
-// starts from (--from STATE) is checked before any work. Every particle must have a
-// finite position and velocity and a positive finite radius and mass, and no sphere may
-// overlap another sphere or a wall by more than kMaxInitialOverlap of the smaller radius
-// (of the sphere's radius at a wall). Smaller overlaps are accepted: the elastic law is
-// linear, so the damped dynamics pushes them apart with a bounded energy, ½·Kn·δ² per pair,
-// which only decreases afterwards. Generated clouds never overlap (generation.hpp).
+// The initial-state rule (docs/physics.md, "Initial overlaps"): a state the run starts
+// from (--from STATE) is checked before any work. Every particle must have a finite
+// position and velocity and a positive finite radius and mass, and no sphere may overlap
+// another sphere or a wall by more than kMaxRunOverlap of the smaller radius (of the
+// sphere's radius at a wall), the limit a running state is held to (physical_checks.hpp):
+// a state the run may reach is a state it may start from, so every state a run saves is
+// accepted again (high-confinement runs save states with overlaps of 10–36%). Overlaps
+// within the limit are left to the dynamics: the elastic law is linear, so the damped
+// dynamics pushes them apart with a bounded energy, ½·Kn·δ² per pair, which only decreases
+// afterwards. Generated clouds never overlap (generation.hpp).
 #include "engine/particles.hpp"
 #include "engine/wall_box.hpp"
 #include <cstddef>
@@ -14,9 +17,6 @@
 #include <vector>
 
 namespace pendular::loading {
-
-/// Largest accepted overlap, as a fraction of the smaller radius of the pair.
-inline constexpr double kMaxInitialOverlap = 0.10;
 
 struct LargestOverlap {
   double relative = 0.0; // overlap / smaller radius (0: nothing touches)

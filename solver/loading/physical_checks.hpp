@@ -18,8 +18,8 @@ namespace pendular::loading {
 /// the other sphere's surface and the centre-to-centre normal no longer describes a contact
 /// of two surfaces; half of that leaves a factor 2 before this breakdown and 1.5× over the
 /// largest overlap measured in runs at σ/E = 2·10⁻², a hundred times the scenes' (33%;
-/// docs/physics.md, "Failure detection"). Larger than the initial-state rule's
-/// kMaxInitialOverlap, which judges states from outside the run.
+/// docs/physics.md, "Failure detection"). The initial-state rule (initial_overlap.hpp)
+/// uses it too: a state the run may reach is a state it may start from.
 inline constexpr double kMaxRunOverlap = 0.5;
 /// Largest normal stress on any wall, as a multiple of the Young modulus E. Equal spheres
 /// of radius R at the overlap limit f·R push a wall with Kw·f·R = 2E·f·R² each; at most

@@ -1,8 +1,10 @@
-// Strongly overlapping initial particles (issue 8). The rule (docs/physics.md, "Initial
-// overlaps"; loading/initial_overlap.hpp): a state given with --from is refused (exit 2,
-// nothing started) when a sphere overlaps another by more than 10% of the smaller radius
-// (or a wall by more than 10% of its radius), naming the pair and the overlap; smaller
-// overlaps are accepted and the damped dynamics separates them.
+// Strongly overlapping initial particles. The rule (docs/physics.md, "Initial overlaps";
+// loading/initial_overlap.hpp): a state given with --from is refused (exit 2, nothing
+// started) when a sphere overlaps another by more than 50% of the smaller radius (or a wall
+// by more than 50% of its radius), the limit a running state is held to
+// (loading::kMaxRunOverlap), naming the pair and the overlap; smaller overlaps are accepted
+// and the damped dynamics separates them. A state a high-confinement run saved itself
+// (13% overlap, above the former 10% limit) is accepted again.
 //
 // Both sides are tested, and the engine is also shown to separate a 30% overlap without
 // blowing up: the limit is about the meaning of the contact law (a linear spring for small
@@ -125,7 +127,7 @@ TEST(InitialOverlap, FivePercentSeparatesWithoutEnergyGain) {
 }
 
 TEST(InitialOverlap, ThirtyPercentAlsoSeparatesInTheEngine) {
-  // Refused at the command line (below), but not because the engine cannot take it.
+  // Accepted at the command line (below): the release is no explosion either.
   for (double damping : {0.2, 0.0}) {
     const Release r = release(0.30, damping, 5000);
     ASSERT_TRUE(r.finite);
@@ -135,15 +137,18 @@ TEST(InitialOverlap, ThirtyPercentAlsoSeparatesInTheEngine) {
 }
 
 TEST(InitialOverlap, RuleNamesThePairAndTheOverlap) {
-  EXPECT_EQ(loading::check_initial_state(lattice(0.05).particles, lattice(0.05).walls), "");
-  EXPECT_EQ(loading::check_initial_state(lattice(0.099).particles, lattice(0.099).walls), "");
-  const Simulation s = lattice(0.30);
+  // Accepted up to the run's limit, kMaxRunOverlap = 50%, refused just above it.
+  for (const double f : {0.05, 0.30, 0.49, 0.499}) {
+    const Simulation s = lattice(f);
+    EXPECT_EQ(loading::check_initial_state(s.particles, s.walls), "") << f;
+  }
+  const Simulation s = lattice(0.51);
   const std::string e = loading::check_initial_state(s.particles, s.walls);
   EXPECT_NE(e.find("particles "), std::string::npos) << e;
   EXPECT_NE(e.find(" overlap by "), std::string::npos) << e;
-  EXPECT_NE(e.find("30% of the smaller radius"), std::string::npos) << e;
-  EXPECT_NE(e.find("up to 10%"), std::string::npos) << e;
-  const Simulation t = lattice(0.101);
+  EXPECT_NE(e.find("51% of the smaller radius"), std::string::npos) << e;
+  EXPECT_NE(e.find("up to 50%"), std::string::npos) << e;
+  const Simulation t = lattice(0.501);
   EXPECT_NE(loading::check_initial_state(t.particles, t.walls), "");
 
   // The pair named is the most overlapping one, smaller radius as the reference.
@@ -159,8 +164,11 @@ TEST(InitialOverlap, RuleNamesThePairAndTheOverlap) {
   EXPECT_EQ(w.j, 1u);
   EXPECT_NEAR(w.relative, 0.3, 1e-9);
 
-  // Walls: the sphere's radius is the reference; outside the box is refused.
-  two.particles.position[2] = Vec3(1.5e-3, 1.5e-3, 2e-3 - 0.7 * 20e-6);
+  // Walls: the sphere's radius is the reference (45% accepted, 55% refused); outside the box
+  // is refused.
+  two.particles.position[2] = Vec3(1.5e-3, 1.5e-3, 2e-3 - 0.55 * 20e-6);
+  EXPECT_EQ(loading::check_initial_state(two.particles, two.walls), "");
+  two.particles.position[2].z() = 2e-3 - 0.45 * 20e-6;
   const std::string wall = loading::check_initial_state(two.particles, two.walls);
   EXPECT_NE(wall.find("particle 2 overlaps the upper z wall"), std::string::npos) << wall;
   two.particles.position[2].z() = 5e-3;
@@ -177,9 +185,9 @@ TEST(InitialOverlap, RuleNamesThePairAndTheOverlap) {
             std::string::npos);
 }
 
-TEST(InitialOverlap, CommandLineRefuses30PercentAndRuns5Percent) {
-  for (const double f : {0.30, 0.05}) {
-    const std::string name = f > 0.1 ? "30" : "5";
+TEST(InitialOverlap, CommandLineRefuses51PercentAndRuns30Percent) {
+  for (const double f : {0.51, 0.30}) {
+    const std::string name = f > 0.5 ? "51" : "30";
     const std::string state = temp_path(name) + ".h5", out = temp_path(name + "-out");
     std::filesystem::remove_all(out);
     io::save_state(lattice(f), state);
@@ -190,7 +198,7 @@ TEST(InitialOverlap, CommandLineRefuses30PercentAndRuns5Percent) {
     o.overrides = {"stages=[\"friction\"]", "engine.max_steps=300", "output.vtk=false"};
     o.quiet = true;
     const int rc = app::run_scene(o);
-    if (f > 0.1) {
+    if (f > 0.5) {
       EXPECT_EQ(rc, 2);
       EXPECT_FALSE(std::filesystem::exists(out)) << "a refused run created its output folder";
     } else {
@@ -200,4 +208,44 @@ TEST(InitialOverlap, CommandLineRefuses30PercentAndRuns5Percent) {
     std::filesystem::remove_all(out);
     std::filesystem::remove(state);
   }
+}
+
+// A state the solver saved itself is a valid start: the tiny scene compacted at 500 kPa
+// (σ/E = 10⁻²) saves a state whose largest overlap is 13.4% of the smaller radius (pair 79,
+// 81), above the former 10% limit that refused it, and a triaxial continues from it. The
+// saved state passed the run's own check (≤ kMaxRunOverlap at the stage's last sample), so
+// the initial rule, with the same limit, must accept it. 0.5 s.
+TEST(InitialOverlap, StateSavedByAHighConfinementRunIsAccepted) {
+  const std::string saved = temp_path("saved-out"), out = temp_path("from-saved-out");
+  std::filesystem::remove_all(saved);
+  std::filesystem::remove_all(out);
+  const std::string scene = std::string(PENDULAR_SOURCE_DIR) + "/studies/scenes/tiny.toml";
+  app::RunOptions o;
+  o.scene_path = scene;
+  o.out_dir = saved;
+  o.overrides = {"stages=[\"generate\", \"compact\", \"friction\", \"save_state\"]",
+                 "loading.confinement=500e3", "compaction.stress=500e3", "output.vtk=false"};
+  o.quiet = true;
+  ASSERT_EQ(app::run_scene(o), 0);
+  const std::string state = (std::filesystem::path(saved) / "state.h5").string();
+
+  Simulation sim;
+  io::load_state(sim, state);
+  const loading::LargestOverlap w = loading::largest_overlap(sim.particles, sim.walls);
+  std::printf("saved state: %s\n", loading::describe(w).c_str());
+  // Meaningful only if the state exceeds the former limit: 10% (measured 13.4%).
+  EXPECT_GT(w.relative, 0.10);
+  EXPECT_EQ(loading::check_initial_state(sim.particles, sim.walls), "");
+
+  app::RunOptions from;
+  from.scene_path = scene;
+  from.out_dir = out;
+  from.from_state = state;
+  from.overrides = {"stages=[\"triaxial\"]", "loading.confinement=500e3", "engine.max_steps=200",
+                    "output.vtk=false"};
+  from.quiet = true;
+  EXPECT_EQ(app::run_scene(from), 0);
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "run.h5"));
+  std::filesystem::remove_all(saved);
+  std::filesystem::remove_all(out);
 }
