@@ -4,21 +4,21 @@
 // by more than 50% of its radius), the limit a running state is held to
 // (loading::kMaxRunOverlap), naming the pair and the overlap; smaller overlaps are accepted
 // and the damped dynamics separates them. A state a high-confinement run saved itself
-// (13% overlap, above the former 10% limit) is accepted again.
+// (13% overlap) is accepted.
 //
 // Both sides are tested, and the engine is also shown to separate a 30% overlap without
-// blowing up: the limit is about the meaning of the contact law (a linear spring for small
-// overlaps), not about numerical stability. Sample: a simple cubic lattice of 5×5×5 equal
-// spheres (R = 25 µm) whose spacing 2R(1 − f/2) makes every nearest-neighbour pair overlap
-// by f·R, far from the walls, no gravity. Released, the lattice springs apart; with the
-// walls at rest and no gravity no work enters, so the mechanical energy (kinetic +
-// elastic) can only fall from the stored ½·Kn·δ² per pair, up to the leapfrog's O(dt)
-// bookkeeping error (kinetic energy at half steps: tests/scenario/test_collision.cpp
-// measures < 0.6·safety = 18% at safety 0.3). The bound asserted is 1.2·E0 at every step;
-// a blow-up is orders of magnitude. "Separated": every pair overlap below a tenth of the
-// initial one (measured: after 12–13 steps, about half an oscillation period), within 5000
-// steps; the energy bound is checked until 500 steps after that (measured max 1.02·E0
-// damped, 1.06·E0 undamped, at 5% and at 30% alike: the law is linear).
+// blowing up (the limit is about the meaning of the contact law, not about numerical
+// stability). Sample: a simple cubic lattice of 5×5×5 equal spheres (R = 25 µm) whose
+// spacing 2R(1 − f/2) makes every nearest-neighbour pair overlap by f·R, far from the
+// walls, no gravity. Released, the lattice springs apart; with the walls at rest and no
+// gravity no work enters, so the mechanical energy (kinetic + elastic) can only fall from
+// the stored ½·Kn·δ² per pair, up to the leapfrog's O(dt) bookkeeping error (kinetic energy
+// at half steps: tests/scenario/test_collision.cpp measures < 0.6·safety = 18% at safety
+// 0.3). The bound asserted is 1.2·E0 at every step; a blow-up is orders of magnitude.
+// "Separated": every pair overlap below a tenth of the initial one (measured: after 12–13
+// steps, about half an oscillation period), within 5000 steps; the energy bound is checked
+// until 500 steps after that (measured max 1.02·E0 damped, 1.06·E0 undamped, at 5% and at
+// 30% alike: the law is linear).
 #include "app/run_command.hpp"
 #include "engine/simulation.hpp"
 #include "io/state_file.hpp"
@@ -212,9 +212,9 @@ TEST(InitialOverlap, CommandLineRefuses51PercentAndRuns30Percent) {
 
 // A state the solver saved itself is a valid start: the tiny scene compacted at 500 kPa
 // (σ/E = 10⁻²) saves a state whose largest overlap is 13.4% of the smaller radius (pair 79,
-// 81), above the former 10% limit that refused it, and a triaxial continues from it. The
-// saved state passed the run's own check (≤ kMaxRunOverlap at the stage's last sample), so
-// the initial rule, with the same limit, must accept it. 0.5 s.
+// 81), which a 10% limit would refuse, and a triaxial continues from it. The saved state
+// passed the run's own check (≤ kMaxRunOverlap at the stage's last sample), so the initial
+// rule, with the same limit, must accept it. 0.3 s.
 TEST(InitialOverlap, StateSavedByAHighConfinementRunIsAccepted) {
   const std::string saved = temp_path("saved-out"), out = temp_path("from-saved-out");
   std::filesystem::remove_all(saved);
@@ -233,7 +233,7 @@ TEST(InitialOverlap, StateSavedByAHighConfinementRunIsAccepted) {
   io::load_state(sim, state);
   const loading::LargestOverlap w = loading::largest_overlap(sim.particles, sim.walls);
   std::printf("saved state: %s\n", loading::describe(w).c_str());
-  // Meaningful only if the state exceeds the former limit: 10% (measured 13.4%).
+  // Meaningful only if the state is beyond a 10% limit (measured 13.4%).
   EXPECT_GT(w.relative, 0.10);
   EXPECT_EQ(loading::check_initial_state(sim.particles, sim.walls), "");
 
