@@ -73,8 +73,27 @@ physics::CapillaryParams capillary_params(const io::Scene& s) {
   return p;
 }
 
+// Named members: the parameters are five numbers of one type, which a positional fill
+// would swap silently if the struct were reordered.
+loading::GenerationParams generation_params(const io::Scene& s) {
+  return {.count = s.particles.count,
+          .seed = std::uint64_t(s.particles.seed),
+          .radius_min = s.particles.radius_min,
+          .radius_max = s.particles.radius_max,
+          .density = s.particles.density,
+          .solid_fraction = s.generation.solid_fraction};
+}
+
+// Whether random sequential placement fits a small cloud depends on the radii its seed
+// draws (2 to 5 spheres at the default radii are placed by some seeds only), so no rule
+// between keys can tell. The placement is deterministic and cheap (10,000 spheres in
+// 0.04 s), so clouds up to this count are placed once before anything is created, and a
+// cloud that cannot be placed is refused; larger ones are judged by the scene's rules
+// (docs/scenes.md, "Rules between keys").
+constexpr std::int64_t kTrialGenerationMax = 100000;
+
 int refuse(const std::string& message) {
-  std::cerr << "pendular-solve: " << message << "\n";
+  std::cerr << "pendular-solve: " << io::printable(message) << "\n"; // it quotes user input
   return 2;
 }
 
@@ -98,9 +117,7 @@ void run_stages(const RunOptions& o, const io::Scene& scene, Simulation& sim,
     driver.begin(index, name);
     loading::StageEnd end = loading::StageEnd::Completed;
     if (name == "generate") {
-      loading::generate_cloud(sim, {scene.particles.count, std::uint64_t(scene.particles.seed),
-                                    scene.particles.radius_min, scene.particles.radius_max,
-                                    scene.particles.density, scene.generation.solid_fraction});
+      loading::generate_cloud(sim, generation_params(scene));
       sim.prepare();
       writer.set_attr("particles", std::int64_t(sim.particles.size()));
       writer.set_attr("timestep", sim.timestep);
@@ -186,6 +203,12 @@ int run_scene(const RunOptions& o) {
   } catch (const io::SceneError& e) {
     return refuse(e.what());
   }
+  // A key given by --set more than once: the last value is used, and the effective scene
+  // says so in a comment line, shown here too so that a slip in a command line is seen.
+  for (std::size_t at = scene.text.find("# --set "); at != std::string::npos;
+       at = scene.text.find("# --set ", at + 1))
+    std::cerr << "pendular-solve: note: "
+              << scene.text.substr(at + 2, scene.text.find('\n', at) - at - 2) << "\n";
   if (o.threads < 1 || o.threads > 1024)
     return refuse("option '--threads' = '" + std::to_string(o.threads) +
                   "' is invalid: allowed: an integer in [1, 1024]");
@@ -204,6 +227,19 @@ int run_scene(const RunOptions& o) {
     return refuse("key 'stages': 'generate' must be the first stage");
   if (std::count(stages.begin(), stages.end(), "generate") > 1)
     return refuse("key 'stages': 'generate' may appear once");
+  if (generates && scene.particles.count <= kTrialGenerationMax) {
+    Simulation trial;
+    try {
+      loading::generate_cloud(trial, generation_params(scene));
+    } catch (const loading::StageFailure& e) {
+      return refuse("key 'particles.count' = '" + std::to_string(scene.particles.count) +
+                    "' cannot be placed with particles.seed = " +
+                    std::to_string(scene.particles.seed) + " (" + e.what() +
+                    "): allowed: a cloud the generation can place (another particles.seed or "
+                    "particles.count, a lower generation.solid_fraction, a wider radius "
+                    "range)");
+    }
+  }
 
   if (scene.capillary.enabled && std::count(stages.begin(), stages.end(), "suction_path")) {
     const auto& path = scene.capillary.path;
@@ -231,7 +267,8 @@ int run_scene(const RunOptions& o) {
       return refuse("option '--from' = '" + o.from_state + "' is invalid: " + e.what());
     }
     // The initial-state rule (docs/physics.md, "Initial overlaps"): finite particles, and
-    // no overlap larger than loading::kMaxInitialOverlap of the smaller radius.
+    // no overlap larger than loading::kMaxRunOverlap of the smaller radius, the limit a
+    // running state is held to.
     if (const std::string bad = loading::check_initial_state(sim.particles, sim.walls);
         !bad.empty())
       return refuse("option '--from' = '" + o.from_state + "' is invalid: " + bad);

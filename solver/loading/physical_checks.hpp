@@ -16,8 +16,8 @@ namespace pendular::loading {
 /// Largest overlap a running state may reach, as a fraction of the smaller radius (of the
 /// sphere's radius at a wall). At an overlap of the whole smaller radius its centre reaches
 /// the other sphere's surface and the centre-to-centre normal no longer describes a contact
-/// of two surfaces; half of that leaves a factor 2 before this breakdown and 1.5× over the
-/// largest overlap measured in runs at σ/E = 2·10⁻², a hundred times the scenes' (33%;
+/// of two surfaces; half of that leaves a factor 2 before this breakdown and 1.4× over the
+/// largest overlap measured in runs at σ/E = 2·10⁻², a hundred times the scenes' (36%;
 /// docs/physics.md, "Failure detection"). The initial-state rule (initial_overlap.hpp)
 /// uses it too: a state the run may reach is a state it may start from.
 inline constexpr double kMaxRunOverlap = 0.5;

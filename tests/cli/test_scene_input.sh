@@ -73,11 +73,25 @@ check "equal spheres at the default solid fraction refused" \
   refused "'particles.radius_max' = '2e-05'" "jams below solid fraction 0.3 " -- \
   "$SOLVE" run "$SCENE" --out "$T/g" --set particles.radius_min=2e-5 --set particles.radius_max=2e-5
 
+# A small cloud that its seed's radii cannot place (2-5 spheres at the default radii fit for
+# some seeds only): the placement is tried before anything is created, never failed mid-run.
+check "a cloud its seed cannot place refused before work" \
+  refused "'particles.count' = '3'" "particles.seed = 3" "could not place sphere 2 of 3" -- \
+  "$SOLVE" run "$SCENE" --out "$T/h" --set particles.count=3 --set particles.seed=3
+check "the refused cloud created nothing" test ! -e "$T/h"
+"$SOLVE" run "$SCENE" --out "$T/h2" -q --set particles.count=3 --set particles.seed=1 \
+  --set engine.max_steps=5 --set output.vtk=false > /dev/null 2>&1
+check "the same count with a seed that places it runs" test $? -eq 0
+
 # A key given twice through --set: the last value is used, and the effective scene says so.
 "$SOLVE" scene "$SCENE" --set engine.damping=0.1 --set engine.damping=0.3 > "$T/twice.toml"
 check "repeated --set: the last value is used" grep -qx 'damping = 0.3' "$T/twice.toml"
 check "repeated --set: recorded in the effective scene" \
   grep -q '^# --set engine.damping given 2 times: the last (0.3) is used' "$T/twice.toml"
+twice_run=$("$SOLVE" run "$SCENE" --out "$T/twice" -q --set engine.max_steps=5 --set engine.max_steps=7 \
+  --set output.vtk=false 2>&1)
+check "repeated --set: run says which value it uses" \
+  test "$twice_run" = "pendular-solve: note: --set engine.max_steps given 2 times: the last (7) is used"
 
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]
