@@ -71,6 +71,10 @@ $(1)/scene.toml: $$(BASE_SCENE) FORCE | $$(SOLVER) $$(RUNS_MARKER)
 $(1)/run.h5: $(1)/scene.toml $(if $(3),$(3)/run.h5) | $$(SOLVER) $(4)-scenes
 	$$(call run_prefix,$(1)) $$(SOLVER) run $$< --out $$(@D) --threads $$(THREADS) --quiet \
 	  $(if $(3),--from $(3)/state.h5)
+# The solver writes run.h5 only whole (renamed from run.h5.part), so a failed recipe never
+# leaves a partial one; and a run refused because another make's run holds the folder must
+# not delete the run.h5 that one has just finished (.DELETE_ON_ERROR would).
+.PRECIOUS: $(1)/run.h5
 
 SCENES_$(4) += $(1)/scene.toml
 RUNS_$(4) += $(1)
