@@ -13,7 +13,7 @@
 #   kill     a tiny run with VTK killed by SIGKILL at a random moment, then run again in the
 #            same folder: every final-named file left by the killed run is complete (HDF5
 #            files open, VTK and pvd files end their XML), and the rerun completes with no
-#            .part file and nothing stale left
+#            .part file, no run.failed.h5 and no VTK file that its run.pvd does not list
 #   disk     the same run on a tmpfs of a given size: exit 0, or exit 1 with a message; never
 #            a signal; every final-named file complete
 #   clash    two runs started together into one folder: one completes, the other is refused
@@ -67,6 +67,7 @@ check_outputs() {
       { echo "run.h5 without a finished status in $dir"; bad=1; }
   fi
   for f in "$dir"/run.pvd "$dir"/vtk/*.vtp; do
+    [ -e "$f" ] || continue
     [ -s "$f" ] && tail -c 64 "$f" | grep -q '</VTKFile>' || { echo "incomplete VTK file $f"; bad=1; }
   done
   shopt -u nullglob
@@ -99,6 +100,10 @@ for ((i = 0; i < KILLS; i++)); do
     if ! msg=$(check_outputs "$d"); then note "kill $i rerun: $msg"; fi
     if [ -n "$(find "$d" -name '*.part')" ]; then note "kill $i rerun left .part files"; fi
     if [ -e "$d/run.failed.h5" ]; then note "kill $i rerun left a stale run.failed.h5"; fi
+    for f in "$d"/vtk/*.vtp; do
+      [ -e "$f" ] || continue
+      grep -qF "file=\"vtk/$(basename "$f")\"" "$d/run.pvd" || note "kill $i rerun left a stale $f beside its own"
+    done
     count "kill: rerun completed"
   else
     note "kill $i: the rerun failed (exit $?, $d.rerun.log)"
