@@ -7,7 +7,8 @@
 #
 # BUILD: a build folder with pendular-solve, pendular-post and pendular-render. OUT: a folder
 # of its own for the attempts (removed and made anew). KILLS: kill -9 attempts (default 40).
-# DISK_SIZES_KB: tmpfs sizes for the full-disk attempts (default "256 512 1024 2048 4096").
+# DISK_SIZES_KB: tmpfs sizes for the full-disk attempts (default 64 kB to 4 MB in twelve steps,
+# most of them below the 0.5 MB a whole run writes, so that every kind of write meets a full disk).
 #
 # Attempts and what each must end in:
 #   kill     a tiny run with VTK killed by SIGKILL at a random moment, then run again in the
@@ -26,7 +27,7 @@ set -uo pipefail
 BUILD=${1:?usage: fault-campaign.sh BUILD OUT [KILLS] [DISK_SIZES_KB]}
 OUT=${2:?usage: fault-campaign.sh BUILD OUT [KILLS] [DISK_SIZES_KB]}
 KILLS=${3:-40}
-DISK_SIZES=${4:-256 512 1024 2048 4096}
+DISK_SIZES=${4:-64 128 192 256 320 384 448 512 640 768 1024 4096}
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 SOLVE=$BUILD/solver/pendular-solve
 POST=$BUILD/postproc/pendular-post
