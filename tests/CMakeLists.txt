@@ -16,6 +16,8 @@ add_executable(pendular_unit_tests
   unit/test_neighbour_grid.cpp
   unit/test_scene.cpp
   unit/test_runfile.cpp)
+# The engine's step against closed forms from the scene's values (scripts/mutate.sh).
+target_sources(pendular_unit_tests PRIVATE unit/test_engine_values.cpp)
 target_link_libraries(pendular_unit_tests PRIVATE pendular_solver GTest::gtest_main)
 # One OpenMP thread per test process unless a test sets its own (ctest -j runs several
 # processes on 2 cores; spinning OpenMP barriers must not compete with each other).

@@ -23,6 +23,8 @@ add_executable(test_render
   png_probe.cpp
   test_environment.cpp
 )
+# The network picture's colour bar against the colour map (scripts/mutate.sh).
+target_sources(test_render PRIVATE test_colour_bar.cpp)
 target_link_libraries(test_render PRIVATE pendular_render pendular_render_fixture GTest::gtest_main)
 # The CLI tests run the real executable.
 add_dependencies(test_render pendular-render)
