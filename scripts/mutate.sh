@@ -12,7 +12,7 @@
 #   -E REGEX   ctest -E: tests left out (default '^studies\.': the campaign layer, no
 #              physics, and the Slurm test starts daemons)
 #   -m NAMES   only these mutations (comma-separated names, see --list)
-#   -o FILE    also write the result table (Markdown) to FILE
+#   -o FILE    also write the result table (Markdown) to FILE, a row as each mutation ends
 #   --list     print the mutations (and how often each text occurs in the source) and exit
 #
 # Environment: MUTATE_SCRATCH (default build-mutate/ in the source tree: ignored by git, and
@@ -165,21 +165,22 @@ fi
 # --- The scratch copy -----------------------------------------------------------------------
 log() { printf '[%s] %s\n' "$(date -u +%H:%M:%S)" "$*" >&2; }
 mkdir -p "$TREE"
-# Changed files only, by content, so that the kept build recompiles nothing else.
+# Changed files only, by content, so that the kept build recompiles nothing else; copied with
+# a new time stamp (an older one than the objects of a planted error would leave them).
 log "synchronising $TREE with $SRC"
 (cd "$SRC" && git ls-files -z --cached --others --exclude-standard) |
   while IFS= read -r -d '' f; do
     [[ -f $SRC/$f ]] || continue
     if ! cmp -s "$SRC/$f" "$TREE/$f"; then
       mkdir -p "$(dirname "$TREE/$f")"
-      cp -p "$SRC/$f" "$TREE/$f"
+      cp "$SRC/$f" "$TREE/$f"
     fi
   done
 
 build() { cmake --build "$BUILD" -j "$JOBS" >"$SCRATCH/build.log" 2>&1; }
 # Runs the selection; prints the names of the tests that failed, one a line.
 run_suite() {
-  local args=(-j "$JOBS" --timeout 600)
+  local args=(-j "$JOBS" --timeout 300)
   [[ -n $select_tests ]] && args+=(-R "$select_tests")
   [[ -n $exclude_tests ]] && args+=(-E "$exclude_tests")
   rm -f "$BUILD/Testing/Temporary/LastTestsFailed.log"
@@ -190,8 +191,10 @@ run_suite() {
 }
 
 log "configuring and building the unmodified copy"
+# Benchmarks are not tests: not built.
 cmake -S "$TREE" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-  >"$SCRATCH/configure.log" 2>&1 || { echo "mutate.sh: configure failed, see $SCRATCH/configure.log" >&2; exit 1; }
+  -DPENDULAR_BUILD_BENCH=OFF >"$SCRATCH/configure.log" 2>&1 ||
+  { echo "mutate.sh: configure failed, see $SCRATCH/configure.log" >&2; exit 1; }
 build || { echo "mutate.sh: the unmodified tree does not build, see $SCRATCH/build.log" >&2; exit 1; }
 selected_args=()
 [[ -n $select_tests ]] && selected_args+=(-R "$select_tests")
@@ -211,6 +214,9 @@ sed_text() { printf '%s' "$1" | sed -e 's/[]\/$*.^[]/\\&/g'; }
 sed_replacement() { printf '%s' "$1" | sed -e 's/[\/&]/\\&/g'; }
 
 rows=() missed=0
+header="| mutation | file | planted | verdict | value tests that failed | other tests that failed |"
+# Rows are written as they come (a long pass can be stopped and still leave its table).
+[[ -n $report ]] && printf '%s\n|---|---|---|---|---|---|\n' "$header" >"$report"
 for m in "${MUTATIONS[@]}"; do
   name=$(field "$m" 1) file=$(field "$m" 2) text=$(field "$m" 3) repl=$(field "$m" 4)
   value=$(field "$m" 5)
@@ -244,17 +250,18 @@ for m in "${MUTATIONS[@]}"; do
   fi
   [[ $verdict == caught ]] || missed=$((missed + 1))
   others=$(grep -vxF -f <(printf '%s\n' "$caught" | grep .) <<<"$failed" | grep . || true)
-  rows+=("| \`$name\` | \`$file\` | \`$text\` → \`$repl\` | $verdict | $(
+  printf '%s\n' "$failed" >"$SCRATCH/failed-$name.txt" # every test that failed, by name
+  row="| \`$name\` | \`$file\` | \`$text\` → \`$repl\` | $verdict | $(
     [[ -n $caught ]] && tr '\n' ' ' <<<"$caught" | sed 's/ $//; s/ /, /g') | $(
-    grep -c . <<<"$others" || true) |")
+    grep -c . <<<"$others" || true) |"
+  rows+=("$row")
+  [[ -n $report ]] && printf '%s\n' "$row" >>"$report"
   log "$name: $verdict"
 done
 log "rebuilding the unmodified copy"
 build || true
 
-{
-  echo "| mutation | file | planted | verdict | value tests that failed | other tests that failed |"
-  echo "|---|---|---|---|---|---|"
-  printf '%s\n' "${rows[@]}"
-} | tee ${report:+"$report"}
+printf '%s\n|---|---|---|---|---|---|\n' "$header"
+printf '%s\n' "${rows[@]}"
+log "every test that failed, per mutation: $SCRATCH/failed-NAME.txt"
 exit $((missed > 0))
