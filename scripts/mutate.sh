@@ -250,7 +250,9 @@ for m in "${MUTATIONS[@]}"; do
   fi
   [[ $verdict == caught ]] || missed=$((missed + 1))
   others=$(grep -vxF -f <(printf '%s\n' "$caught" | grep .) <<<"$failed" | grep . || true)
-  printf '%s\n' "$failed" >"$SCRATCH/failed-$name.txt" # every test that failed, by name
+  # every test that failed, by name, and ctest's output
+  printf '%s\n' "$failed" >"$SCRATCH/failed-$name.txt"
+  [[ -f $SCRATCH/ctest.log ]] && mv "$SCRATCH/ctest.log" "$SCRATCH/ctest-$name.log"
   row="| \`$name\` | \`$file\` | \`$text\` → \`$repl\` | $verdict | $(
     [[ -n $caught ]] && tr '\n' ' ' <<<"$caught" | sed 's/ $//; s/ /, /g') | $(
     grep -c . <<<"$others" || true) |"
@@ -263,5 +265,5 @@ build || true
 
 printf '%s\n|---|---|---|---|---|---|\n' "$header"
 printf '%s\n' "${rows[@]}"
-log "every test that failed, per mutation: $SCRATCH/failed-NAME.txt"
+log "every test that failed, per mutation: $SCRATCH/failed-NAME.txt (ctest's output: ctest-NAME.log)"
 exit $((missed > 0))

@@ -99,9 +99,9 @@ TEST(EngineValues, NormalForceIsKnTimesOverlap) {
 // Elastic range: n steps of sliding at vt accumulate Ft = −Kt·vt·dt·n on the sliding sphere
 // (eq. Kt, dFt = −Kt·dUt), Kt = α·Kn with the scene's α, well below the Coulomb limit
 // (|Ft| = 0.1·Fn here, the limit is tan 30°·Fn). The torques are those of Ft applied at the
-// contact point, the middle of the overlap: arms R − δ/2 from each centre, and the first
-// step from rest turns the sphere at dω/dt = (T/I)·(1 − λ), I = 2/5·m·R² (the torque drives
-// the spin from rest: local damping's 1 − λ).
+// contact point, the middle of the overlap: arms R − δ/2 from each centre. Every step starts
+// the spheres without spin, so the step turns the sliding sphere at dω/dt = (T/I)·(1 − λ),
+// I = 2/5·m·R² (from rest the torque drives the spin: local damping's 1 − λ).
 TEST(EngineValues, ShearForceIsKtTimesTangentialDisplacement) {
   ShearedPair pair(scene(), 1e-3);
   const io::Scene& s = pair.s;
@@ -124,7 +124,7 @@ TEST(EngineValues, ShearForceIsKtTimesTangentialDisplacement) {
   EXPECT_NEAR(p.torque[0].y(), t0.y(), kRel * std::abs(t0.y()));
   EXPECT_NEAR(p.torque[1].y(), t1.y(), kRel * std::abs(t1.y()));
   const double inertia_1 = 0.4 * sphere_mass(s.particles.density, pair.r2) * pair.r2 * pair.r2;
-  const double spin_rate = p.angular_velocity[1].y() / dt; // from ω = 0 before the step
+  const double spin_rate = p.angular_velocity[1].y() / dt; // ω = 0 before the step
   const double expected_rate = t1.y() / inertia_1 * (1.0 - s.engine.damping);
   EXPECT_NEAR(spin_rate, expected_rate, kRel * std::abs(expected_rate));
 }
