@@ -26,8 +26,10 @@
 # compares with an independent value (closed form, exact solver, recomputation), not one
 # that only checks consistency between two parts of the code. The table lists every test
 # that failed, value test or not. Exit status 0 when every mutation was planted, built and
-# caught; 1 otherwise (the table says which and why); 2 for bad usage. Not run by CI: one
-# full pass takes about an hour on two cores (docs/validation.md, "Mutation check").
+# caught; 1 otherwise (the table says which and why); 2 for bad usage. Each test may take
+# 300 s at most (ctest --timeout, unless the test sets its own): an error that makes runs
+# unstable lets them crawl to that limit. Not run by CI: a pass over the whole list takes
+# about an hour on two cores; the last result is in docs/testing.md ("Mutation check").
 set -euo pipefail
 
 SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
