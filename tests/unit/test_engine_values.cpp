@@ -9,9 +9,10 @@
 // sets it; walls are far away unless a test presses a sphere into one.
 //
 // Tolerances: every expected value is a handful of floating-point operations on doubles
-// away from the engine's (one square root, one quotient for the normal, sums of at most a
-// few hundred increments). Relative 1e-9 is a million times that rounding and 10^7 times
-// smaller than the smallest planted error the mutation check uses (5%: scripts/mutate.sh).
+// away from the engine's (one square root, one quotient for the normal, sums of at most 60
+// increments: 1e-14 relative at worst). Relative 1e-9 is 10^5 times that rounding and
+// 5·10^7 times smaller than the smallest planted error of the mutation check (5%,
+// scripts/mutate.sh).
 #include "engine/simulation.hpp"
 #include "io/scene.hpp"
 #include <cmath>
