@@ -56,22 +56,16 @@ violations=0
 note() { echo "$*" >> "$OUT/violations.txt"; violations=$((violations + 1)); }
 count() { tally[$1]=$((${tally[$1]:-0} + 1)); }
 
-# Every final-named output in DIR is complete. Prints what is not.
+# What "complete" means is the fault tests' own (tests/faults/lib.sh): every .h5 opens with
+# h5dump, every .vtp and .pvd ends its XML. A finished run.h5 also has a finished status.
+source "$SRC/tests/faults/lib.sh"
 check_outputs() {
-  local dir=$1 bad=0 f
-  shopt -s nullglob
-  for f in "$dir"/*.h5 "$dir"/vtk/*.h5; do
-    h5dump -H "$f" > /dev/null 2>&1 || { echo "unreadable HDF5 $f"; bad=1; }
-  done
+  local dir=$1 bad=0
+  folder_intact "$dir" || bad=1
   if [ -f "$dir/run.h5" ]; then
     h5dump -a /status "$dir/run.h5" 2> /dev/null | grep -qE '"(completed|step_limit)"' ||
       { echo "run.h5 without a finished status in $dir"; bad=1; }
   fi
-  for f in "$dir"/run.pvd "$dir"/vtk/*.vtp; do
-    [ -e "$f" ] || continue
-    [ -s "$f" ] && tail -c 64 "$f" | grep -q '</VTKFile>' || { echo "incomplete VTK file $f"; bad=1; }
-  done
-  shopt -u nullglob
   return $bad
 }
 

@@ -9,24 +9,7 @@ SRC=$2
 SCENE=$SRC/tests/regression/small-triaxial.toml
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-fails=0
-passes=0
-check() { # description, condition...
-  local what=$1
-  shift
-  if "$@"; then echo "ok   - $what"; passes=$((passes + 1)); else echo "FAIL - $what"; fails=$((fails + 1)); fi
-}
-refused() { # expected-substring..., then -- and the command
-  local needles=()
-  while [ "$1" != "--" ]; do needles+=("$1"); shift; done
-  shift
-  local out rc
-  out=$("$@" 2>&1); rc=$?
-  [ $rc -eq 2 ] || { echo "  exit $rc, expected 2: $out"; return 1; }
-  for n in "${needles[@]}"; do
-    [[ "$out" == *"$n"* ]] || { echo "  message lacks '$n': $out"; return 1; }
-  done
-}
+source "$SRC/tests/support/checks.sh"
 
 check "out-of-range key refused with key, value and range" \
   refused "particles.count" "'0'" "[1, 10000000]" -- "$SOLVE" run "$SCENE" --out "$T/a" --set particles.count=0
@@ -69,5 +52,4 @@ check "docs/scenes.md holds the current key table" \
   bash -c "diff <('$SOLVE' keys --markdown) <(sed -n '/^| key |/,/^\$/p' '$SRC/docs/scenes.md' | sed '/^\$/d')"
 check "keys --markdown lists every key" bash -c "'$SOLVE' keys --markdown | grep -q 'loading.max_axial_strain'"
 
-echo "$passes passed, $fails failed"
-[ $fails -eq 0 ]
+finish

@@ -8,24 +8,7 @@ SRC=$2
 SCENE=$SRC/tests/regression/small-triaxial.toml
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-fails=0
-passes=0
-check() { # description, condition...
-  local what=$1
-  shift
-  if "$@"; then echo "ok   - $what"; passes=$((passes + 1)); else echo "FAIL - $what"; fails=$((fails + 1)); fi
-}
-refused() { # expected-substring..., then -- and the command
-  local needles=()
-  while [ "$1" != "--" ]; do needles+=("$1"); shift; done
-  shift
-  local out rc
-  out=$(timeout 20 "$@" 2>&1); rc=$?
-  [ $rc -eq 2 ] || { echo "  exit $rc, expected 2: $out"; return 1; }
-  for n in "${needles[@]}"; do
-    [[ "$out" == *"$n"* ]] || { echo "  message lacks '$n': $out"; return 1; }
-  done
-}
+source "$SRC/tests/support/checks.sh"
 SAVE=(--set 'stages=["generate","save_state"]' --set particles.count=40 -q)
 
 # Output names stay inside --out and off the run's own files.
@@ -93,5 +76,4 @@ twice_run=$("$SOLVE" run "$SCENE" --out "$T/twice" -q --set engine.max_steps=5 -
 check "repeated --set: run says which value it uses" \
   test "$twice_run" = "pendular-solve: note: --set engine.max_steps given 2 times: the last (7) is used"
 
-echo "$passes passed, $fails failed"
-[ $fails -eq 0 ]
+finish

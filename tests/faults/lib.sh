@@ -1,17 +1,7 @@
-# Shared by the fault tests (sourced): check(), and what "nothing lost, nothing corrupt"
+# Shared by the fault tests (sourced): check() and finish() (tests/support/checks.sh), and what "nothing lost, nothing corrupt"
 # means for a run folder. Needs h5dump (hdf5-tools).
 set -u
-fails=0
-passes=0
-check() { # description, command...
-  local what=$1
-  shift
-  if "$@"; then echo "ok   - $what"; passes=$((passes + 1)); else echo "FAIL - $what"; fails=$((fails + 1)); fi
-}
-finish() {
-  echo "$passes passed, $fails failed"
-  [ $fails -eq 0 ]
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../support/checks.sh"
 
 # Every final-named file in run folder $1 is complete: each .h5 opens with h5dump (HDF5
 # writes its superblock and metadata last, so a cut-short file does not), each .vtp/.pvd
