@@ -258,13 +258,27 @@ Handle open_attr(hid_t obj, const std::string& name) {
   return Handle(checked(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name),
                 H5Aclose);
 }
+
+// An attribute read into one value must hold one value of that kind: H5Aread writes every
+// element of the attribute, so an array read into a scalar would overrun it.
+Handle open_single_attr(hid_t obj, const std::string& name, H5T_class_t a, H5T_class_t b,
+                        const char* kind) {
+  Handle attr = open_attr(obj, name);
+  Handle space(H5Aget_space(attr.get()), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n != 1)
+    throw Error("attribute '" + name + "' holds " + std::to_string(n) + " values: allowed: one " +
+                kind);
+  Handle type(H5Aget_type(attr.get()), H5Tclose);
+  const H5T_class_t c = H5Tget_class(type.get());
+  if (c != a && c != b) throw Error("attribute '" + name + "' is not " + kind);
+  return attr;
+}
 } // namespace
 
 std::string read_attr_string(hid_t obj, const std::string& name) {
-  Handle attr = open_attr(obj, name);
+  Handle attr = open_single_attr(obj, name, H5T_STRING, H5T_STRING, "a string");
   Handle type(H5Aget_type(attr.get()), H5Tclose);
-  if (H5Tget_class(type.get()) != H5T_STRING)
-    throw Error("attribute '" + name + "' is not a string");
   if (H5Tis_variable_str(type.get()) > 0) {
     char* s = nullptr;
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
@@ -283,14 +297,14 @@ std::string read_attr_string(hid_t obj, const std::string& name) {
 }
 
 double read_attr_double(hid_t obj, const std::string& name) {
-  Handle attr = open_attr(obj, name);
+  Handle attr = open_single_attr(obj, name, H5T_FLOAT, H5T_INTEGER, "a number");
   double v = 0;
   check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v), "read attribute " + name);
   return v;
 }
 
 std::int64_t read_attr_int(hid_t obj, const std::string& name) {
-  Handle attr = open_attr(obj, name);
+  Handle attr = open_single_attr(obj, name, H5T_INTEGER, H5T_INTEGER, "an integer");
   std::int64_t v = 0;
   check(H5Aread(attr.get(), H5T_NATIVE_INT64, &v), "read attribute " + name);
   return v;

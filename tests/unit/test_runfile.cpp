@@ -68,3 +68,38 @@ TEST(RunFile, UnknownFormatVersionIsRefused) {
     EXPECT_NE(std::string(e.what()).find("format_version 99"), std::string::npos) << e.what();
   }
 }
+
+// H5Aread writes every element of an attribute: reading an array attribute (a hand-made or
+// damaged file) into one value would overrun it. The HDF5 layer refuses it for every reader
+// (state files included), naming the attribute and its size.
+TEST(RunFile, ArrayAttributeReadAsOneValueIsRefused) {
+  const fs::path d = temp_dir("array-attr");
+  const std::string path = (d / "a.h5").string();
+  {
+    h5::File f = h5::File::create(path);
+    const hsize_t three = 3;
+    h5::Handle space(H5Screate_simple(1, &three, nullptr), H5Sclose);
+    const std::int64_t ints[3] = {1, 2, 3};
+    h5::Handle a(H5Acreate2(f.id(), "step", H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                 H5Aclose);
+    H5Awrite(a.get(), H5T_NATIVE_INT64, ints);
+    h5::Handle str_type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(str_type.get(), 4);
+    h5::Handle s(H5Acreate2(f.id(), "name", str_type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                 H5Aclose);
+    H5Awrite(s.get(), str_type.get(), "abcdefghijkl");
+    h5::write_attr(f.id(), "label", std::string("text"));
+  }
+  h5::File f = h5::File::open_read(path);
+  try {
+    h5::read_attr_int(f.id(), "step");
+    FAIL() << "an array attribute was read as one integer";
+  } catch (const h5::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'step' holds 3 values"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(h5::read_attr_double(f.id(), "step"), h5::Error);
+  EXPECT_THROW(h5::read_attr_string(f.id(), "name"), h5::Error);
+  EXPECT_THROW(h5::read_attr_int(f.id(), "label"), h5::Error); // a string is not an integer
+  EXPECT_EQ(h5::read_attr_string(f.id(), "label"), "text");
+  fs::remove_all(d);
+}
