@@ -1,5 +1,5 @@
 #pragma once
-// The accuracy-cost study (issue 8, docs/accuracy.md): runs that differ from the reference
+// The accuracy-cost study (docs/accuracy.md): runs that differ from the reference
 // run of their state (dry or wet) in one numerical knob, reduced to the error of each
 // quantity against the reference and the wall time it took.
 //

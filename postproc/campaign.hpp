@@ -1,5 +1,5 @@
 #pragma once
-// Campaign tables (issue 6): runs grouped by (state, suction, branch), a Mohr-Coulomb
+// Campaign tables: runs grouped by (state, suction, branch), a Mohr-Coulomb
 // envelope per group, the wet groups' cohesion, K_m at peak and mean capillary force
 // against Sr, and the drying/wetting comparison. docs/post-processing.md lists the files
 // and their columns; write_campaign writes them.

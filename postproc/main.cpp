@@ -66,7 +66,7 @@ int summary(const std::string& sample, const std::vector<std::string>& runs,
 }
 
 // Runs still hardening at the end have no peak state: they are listed and left out of
-// the fit (issue 6: flagged, never given their last value).
+// the fit (flagged, never given their last value).
 int envelope(const std::vector<std::string>& runs, const post::RunOptions& o,
              const double* fixed_phi) {
   std::vector<post::RunSummary> summaries; // every file checked before anything is printed

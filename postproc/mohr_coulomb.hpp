@@ -1,5 +1,5 @@
 #pragma once
-// Mohr-Coulomb envelope of a group of peak states (issue 6, "Envelopes").
+// Mohr-Coulomb envelope of a group of peak states.
 //
 // The criterion τ = σ·tanΦ + c, written for the extreme principal stresses of each
 // peak state, is the straight line

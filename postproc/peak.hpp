@@ -1,5 +1,5 @@
 #pragma once
-// Peak of a noisy loading curve (issue 6, "Per run").
+// Peak of a noisy loading curve.
 //
 // Smoothing: DEM deviator curves fluctuate (force-chain buckling), so the peak is the
 // maximum of the centred moving average of `window` consecutive series rows (an odd

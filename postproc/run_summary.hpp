@@ -1,5 +1,5 @@
 #pragma once
-// One triaxial run reduced to its peak state (issue 6, "Per run"), and the key that
+// One triaxial run reduced to its peak state, and the key that
 // groups it with others for an envelope.
 //
 // Read from run.h5: the rows of the last stage named "triaxial" (series), the stored

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The unit, stability and scene-fuzz tests under AddressSanitizer + UndefinedBehaviorSanitizer
-# (issue 8). Any finding fails the test that hit it: the build uses
+# The unit, stability and scene-fuzz tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Any finding fails the test that hit it: the build uses
 # -fsanitize=address,undefined -fno-sanitize-recover=undefined (CMake option
 # PENDULAR_SANITIZE), and ASan aborts on its first error.
 #

@@ -181,7 +181,7 @@ void BM_CapillaryPairLookup(benchmark::State& st) {
 }
 BENCHMARK(BM_CapillaryPairLookup);
 
-// Build costs (issue 3 targets): the table a 10,000-sphere run needs (r in [1, 2], radii
+// Build costs: the table a 10,000-sphere run needs (r in [1, 2], radii
 // 17.5–35 µm, one suction) and a YADE-equivalent set (10 r from 1 to 10, 350 u*, 80 S*).
 void BM_BuildTableForRun(benchmark::State& st) {
   for (auto _ : st)

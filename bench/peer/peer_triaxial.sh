@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Peer benchmark: throughput of the drained triaxial stage, pendular vs YADE 2023.02,
-# same packing, same physics, 1 and 2 threads (issue 2, "Validation and performance").
+# same packing, same physics, 1 and 2 threads.
 #
 # usage: bench/peer/peer_triaxial.sh STATE.h5 [STEPS]
 #

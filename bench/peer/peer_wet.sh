@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Wet peer benchmark (issue 4): throughput of the drained triaxial stage WITH capillary
+# Wet peer benchmark: throughput of the drained triaxial stage WITH capillary
 # bridges, pendular vs YADE 2023.02's Law2_ScGeom_CapillaryPhys_Capillarity, same packing,
 # same suction, and the same Young-Laplace data: YADE reads the M(r=...) files that pendular
 # writes (pendular-solve bridge --write-yade-tables). Also prints both codes' degree of

@@ -1,4 +1,4 @@
-# YADE side of the pendular peer benchmark (issue 2, "Validation and performance").
+# YADE side of the pendular peer benchmark.
 #
 # Run (YADE 2023.02, Debian package):
 #   yade -n -j THREADS -x bench/peer/yade_triaxial_steprate.py STATE.h5 STEPS STRAIN_RATE CONFINEMENT SKIN

@@ -1,4 +1,4 @@
-# YADE side of the wet peer benchmark (issue 4): the drained triaxial stage of
+# YADE side of the wet peer benchmark: the drained triaxial stage of
 # yade_triaxial_steprate.py plus YADE's capillary law, Law2_ScGeom_CapillaryPhys_Capillarity,
 # fed with the M(r=...) files that pendular writes (pendular-solve bridge --write-yade-tables),
 # so that both codes use the same Young-Laplace data on the same packing.

@@ -1,4 +1,4 @@
-// `pendular-solve bridge ...`: single liquid-bridge questions from the command line (issue 3).
+// `pendular-solve bridge ...`: single liquid-bridge questions from the command line.
 //
 //   pendular-solve bridge --radius-ratio R --suction-star U [--contact-angle-deg T]
 //       (--separation-star S | --filling-angle-deg D | --rupture | --volume-star V

@@ -1,4 +1,4 @@
-// The capillary law's view of the bridge tables (issue 4): dimensional, one suction.
+// The capillary law's view of the bridge tables: dimensional, one suction.
 //
 // For one imposed suction Δu, surface tension γ and contact angle θ, and grains with radii in
 // [R_min, R_max], a pair (Ra, Rb) at separation Un has r = R2/R1 and u* = Δu·R2/γ with

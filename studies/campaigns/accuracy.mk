@@ -1,6 +1,6 @@
-# accuracy: what each numerical choice costs in time and in accuracy (issue 8,
-# docs/accuracy.md). The paper's wet triaxial (σ3 = 10 kPa, Δu = 30 kPa, wetting) and its
-# dry twin, on the scale's sample, from a converged reference; one knob varied at a time.
+# accuracy: what each numerical choice costs in time and in accuracy (docs/accuracy.md).
+# The paper's wet triaxial (σ3 = 10 kPa, Δu = 30 kPa, wetting) and its dry twin, on the
+# scale's sample, from a converged reference; one knob varied at a time.
 #   make -f Makefile.studies accuracy [SCALE=quick] [axis variables below]
 # Not part of `quick`/`paper`: it is a study of the method, not of the material.
 #

@@ -1,4 +1,4 @@
-// The DEM's view (issue 4): dimensional force, volume, filling angles and reach for
+// The DEM's view: dimensional force, volume, filling angles and reach for
 // polydisperse pairs, radii 17.5–35 µm (the paper's grading), γ = 0.073 N/m, Δu from 1 kPa
 // to 5 MPa; compared with the exact solver in SI units.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Hard cases that must stay finite, bounded and correct (issue 3): u* from 0.01 to 1e5,
+// Hard cases that must stay finite, bounded and correct: u* from 0.01 to 1e5,
 // r up to 20, θ up to 80°, δ1 down to 0.01°, separations within 1e-9 of rupture.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-# Scene fuzz test (issue 8): seeded mutations of the scenes in studies/ fed to the
+# Scene fuzz test: seeded mutations of the scenes in studies/ fed to the
 # pendular-solve command line; every case runs or is refused (exit 2) naming the key.
 # fuzz.scene drives the command line in forked copies of the driver (no per-case start-up
 # of the executable); fuzz.scene_exec runs a smaller, differently seeded set through the

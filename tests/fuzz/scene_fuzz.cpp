@@ -1,4 +1,4 @@
-// Scene fuzz test (issue 8, "hard cases stay stable"): a few thousand seeded mutations of
+// Scene fuzz test: a few thousand seeded mutations of
 // valid scenes fed to `pendular-solve run`. Each case must either run (exit 0, run.h5, no
 // .part) or be refused with exit status 2 and a message naming the mutated key (for syntax
 // errors and truncation: the file and the line), before creating the output directory.

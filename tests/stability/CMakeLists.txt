@@ -1,4 +1,4 @@
-# Stability tier (issue 8, "Hard cases stay stable"): scenarios that must stay numerically
+# Stability tier: scenarios that must stay numerically
 # sound, each with a stated expectation and a justified tolerance.
 add_executable(pendular_stability_tests
   test_energy_balance.cpp

@@ -1,4 +1,4 @@
-// Energy balance of an undamped dry run (issue 8, "energy balance"): with
+// Energy balance of an undamped dry run: with
 // engine.damping = 0 and no gravity, the work the walls do on the particles equals
 // what the sample stores and dissipates,
 //   W_walls = ΔE_elastic + ΔE_kinetic + D_slip,

@@ -1,4 +1,4 @@
-// Extreme samples run the whole loading program to the end (issue 8): the largest size
+// Extreme samples run the whole loading program to the end: the largest size
 // ratio the scene accepts (radius_max = 10·radius_min) and a tiny sample (N = 50), each
 // through generate → compact → friction → triaxial at fast rates and a small axial strain.
 // Expectations: exit 0, status "completed", every recorded series value finite, porosity

@@ -1,4 +1,4 @@
-// A meniscus held at its rupture distance with round-off noise (issue 8): two spheres
+// A meniscus held at its rupture distance with round-off noise: two spheres
 // (set-up of tests/support/two_spheres.hpp, R1 = 20 µm, R2 = 30 µm, Δu = 30 kPa,
 // wetting) at Un = U_rupture·(1 + ξ), ξ uniform in ±1e-12, for 1000 steps. Expectations:
 //  - the bridge exists while Un ≤ U_rupture and breaks at the first step with Un > U_rupture

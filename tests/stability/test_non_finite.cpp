@@ -1,4 +1,4 @@
-// NaN/Inf anywhere in the state (issue 8): the engine stops at once with
+// NaN/Inf anywhere in the state: the engine stops at once with
 // pendular::NumericalFailure naming the step, the particle and the quantity; a failing run
 // keeps what it recorded as run.failed.h5 with status "failed", writes no run.h5 and
 // returns non-zero.

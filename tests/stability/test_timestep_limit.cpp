@@ -1,4 +1,4 @@
-// A time step above the stability limit (issue 8).
+// A time step above the stability limit.
 //
 // What the code does today:
 //  - the scene refuses it: engine.timestep_safety is limited to (0, 1] by io::parse_scene,

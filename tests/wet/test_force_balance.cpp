@@ -1,4 +1,4 @@
-// Force balance of a wet packing at equilibrium (issue 4): on every free particle the
+// Force balance of a wet packing at equilibrium: on every free particle the
 // contact, capillary and wall forces sum to zero. The sums are recomputed here from what
 // the run file records (contact normal and shear forces, meniscus forces along the line
 // of centres, and the wall forces from the overlaps with the box, Kn = 2·E·R), not from
