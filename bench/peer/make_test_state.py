@@ -12,7 +12,8 @@ writes exactly the layout the YADE side reads (group /state, see README.md):
 
 plus what pendular-solve's --from reader (solver/io/state_file.cpp) also needs, so
 that both codes can start from the same synthetic file: dataset mass (N),
-contact_normal_force (M), attributes wall_work, slip_dissipation,
+contact_normal_force (M), wall_force_min/max and wall_stiffness_min/max (3, from the
+wall law on the spheres that overlap a wall), attributes wall_work, slip_dissipation,
 damping_dissipation, gravity_work (all 0 here). The default time step is
 pendular's: 0.3 * min_i sqrt(m_i / (2 E R_i)) (engine.timestep_safety = 0.3).
 
@@ -157,6 +158,15 @@ def main(argv=None):
         g.create_dataset("contact_pair", data=pairs.reshape(-1, 2))
         g.create_dataset("tangential_force", data=np.zeros((len(pairs), 3)))
         g.create_dataset("contact_normal_force", data=normal_force)
+        # The wall forces and stiffnesses of the state's last evaluation, which the servo of
+        # the next step reads: the wall law Kn = 2 E R on every sphere that overlaps a wall.
+        kw = 2.0 * E * rad
+        un_lo = (pos - box_min) - rad[:, None]
+        un_hi = (box_max - pos) - rad[:, None]
+        g.create_dataset("wall_force_min", data=np.sum(np.where(un_lo < 0.0, -kw[:, None] * un_lo, 0.0), axis=0))
+        g.create_dataset("wall_force_max", data=np.sum(np.where(un_hi < 0.0, -kw[:, None] * un_hi, 0.0), axis=0))
+        g.create_dataset("wall_stiffness_min", data=np.sum(np.where(un_lo < 0.0, kw[:, None], 0.0), axis=0))
+        g.create_dataset("wall_stiffness_max", data=np.sum(np.where(un_hi < 0.0, kw[:, None], 0.0), axis=0))
 
     wall_contacts = int(np.sum(pos - rad[:, None] <= box_min) + np.sum(pos + rad[:, None] >= box_max))
     print(f"wrote {a.out}: N={a.n} {a.lattice} grid {nx}x{ny}x{nz} contacts={len(pairs)} "
