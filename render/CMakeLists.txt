@@ -24,6 +24,7 @@ add_library(pendular_render STATIC
   network_scene.cpp
   chart_figure.cpp
   figure_curves.cpp
+  stage_choice.cpp
   figure_table.cpp
   figure_mohr.cpp
 )

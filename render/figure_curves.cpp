@@ -3,6 +3,7 @@
 #include "errors.hpp"
 #include "quantity_labels.hpp"
 #include "runfile_reader.hpp"
+#include "stage_choice.hpp"
 
 namespace pendular::render {
 
@@ -19,7 +20,7 @@ std::string default_label(const std::filesystem::path& file) {
 } // namespace
 
 ChartSpec curves_chart(const std::vector<RunCurve>& runs, const std::string& x,
-                       const std::vector<std::string>& ys, std::optional<int> stage) {
+                       const std::vector<std::string>& ys, const std::string& stage) {
   if (runs.empty()) throw InputError("no run file given");
   if (ys.empty()) throw InputError("no y column given");
   const AxisQuantity qx = quantity_for(x);
@@ -31,7 +32,8 @@ ChartSpec curves_chart(const std::vector<RunCurve>& runs, const std::string& x,
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const Series series = read_series(runs[r].file);
     const auto& xs = series.column(x);
-    const std::vector<double>* st = stage ? &series.column("stage") : nullptr;
+    const std::optional<int> kept = choose_stage(series, stage); // nullopt: every row
+    const auto& st = series.column("stage");
     const std::string run_label =
         runs[r].label.empty() ? default_label(runs[r].file) : runs[r].label;
     for (std::size_t k = 0; k < ys.size(); ++k) {
@@ -42,13 +44,10 @@ ChartSpec curves_chart(const std::vector<RunCurve>& runs, const std::string& x,
       s.colour = r;
       s.dashed = k > 0; // several y columns: same colour per run, dashes tell them apart
       for (std::size_t i = 0; i < series.rows; ++i) {
-        if (st && static_cast<int>((*st)[i]) != *stage) continue;
+        if (kept && static_cast<int>(st[i]) != *kept) continue;
         s.x.push_back(qx.scale * xs[i]);
         s.y.push_back(qy.scale * yv[i]);
       }
-      if (s.x.empty())
-        throw InputError(runs[r].file.string() + ": no row of /series has stage " +
-                         std::to_string(*stage));
       spec.series.push_back(std::move(s));
     }
   }

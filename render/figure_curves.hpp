@@ -4,7 +4,6 @@
 #include "chart_figure.hpp"
 
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,10 +14,10 @@ struct RunCurve {
   std::string label;          // legend text; default: the run's directory name
 };
 
-// One series per (run, y column). `stage`: keep only rows whose `stage` column equals it
-// (e.g. the triaxial stage, for Km–ε1 during compression). Throws InputError naming the
-// file and column when a column is missing or no row is left.
+// One series per (run, y column), over the rows of the stage `stage` picks in each run
+// (stage_choice.hpp: "" the last loading stage, "all" every row, an index or a name).
+// Throws InputError naming the file and the column or stage when one is missing.
 ChartSpec curves_chart(const std::vector<RunCurve>& runs, const std::string& x,
-                       const std::vector<std::string>& ys, std::optional<int> stage);
+                       const std::vector<std::string>& ys, const std::string& stage);
 
 } // namespace pendular::render

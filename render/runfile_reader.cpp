@@ -246,6 +246,8 @@ Series read_series(const fs::path& run_file) {
   s.source = run_file.string();
   s.rows = t.rows;
   s.columns = std::move(t.columns);
+  for (const runfile::StageRecord& r : checked([&] { return run.stage_records(); }))
+    s.stage_names[r.index] = r.name;
   return s;
 }
 

@@ -43,6 +43,9 @@ struct Series {
   std::map<std::string, std::vector<double>> columns;
   std::size_t rows = 0;
   std::string source; // file name, for messages
+  // /stages: index (the `stage` column's value) -> name, e.g. 3 -> "triaxial". A failed or
+  // running run has no group for the stage that had not ended, so its index is absent.
+  std::map<int, std::string> stage_names;
 
   bool has(const std::string& name) const { return columns.count(name) != 0; }
   // Throws InputError naming the column and the columns that exist.

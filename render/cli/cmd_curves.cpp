@@ -17,7 +17,7 @@ struct CurvesArgs {
   std::string x = "eps1";
   std::vector<std::string> ys;
   std::vector<std::string> labels;
-  int stage = -1;
+  std::string stage; // empty: the last loading stage (stage_choice.hpp)
   std::string title;
   FigureOutput output;
 };
@@ -30,8 +30,7 @@ void run(const CurvesArgs& a) {
   std::vector<RunCurve> runs;
   for (std::size_t i = 0; i < a.runs.size(); ++i)
     runs.push_back({a.runs[i], a.labels.empty() ? "" : a.labels[i]});
-  ChartSpec spec =
-      curves_chart(runs, a.x, a.ys, a.stage >= 0 ? std::optional<int>(a.stage) : std::nullopt);
+  ChartSpec spec = curves_chart(runs, a.x, a.ys, a.stage);
   spec.title = a.title;
   HeadlessWindow window(a.output.width, a.output.height);
   write_png_atomically(draw_chart(window, spec), a.output.out);
@@ -50,7 +49,9 @@ void add_curves_command(CLI::App& app, Action& action) {
       ->allow_extra_args(false); // one value per --y: do not swallow the positional files
   cmd->add_option("--label", args->labels, "legend label per run, in order (repeat)")
       ->allow_extra_args(false);
-  cmd->add_option("--stage", args->stage, "keep rows of this stage index only");
+  cmd->add_option("--stage", args->stage,
+                  "stage to draw: a name (triaxial), NN_name, an index, or all; default: the "
+                  "last triaxial stage, else the last stage with series rows");
   cmd->add_option("--title", args->title, "figure title");
   add_figure_output_options(*cmd, args->output, 1600, 1200);
   cmd->callback([args, &action] { action = [args] { run(*args); }; });

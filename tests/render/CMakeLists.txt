@@ -20,6 +20,7 @@ add_executable(test_render
   test_network_image.cpp
   test_chart.cpp
   test_cli.cpp
+  test_curves_stage.cpp
   png_probe.cpp
   test_environment.cpp
 )

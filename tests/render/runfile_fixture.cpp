@@ -64,7 +64,8 @@ void write_string_attribute(hid_t loc, const char* name, const std::string& valu
 
 void write_run_file(const std::filesystem::path& file,
                     const std::vector<FixtureSnapshot>& snapshots,
-                    const std::map<std::string, std::vector<double>>& series, long format_version) {
+                    const std::map<std::string, std::vector<double>>& series, long format_version,
+                    const std::map<int, std::string>& stage_names) {
   const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw std::runtime_error("fixture: cannot create " + file.string());
   write_scalar_attribute(f, "format_version", H5T_STD_I64LE, H5T_NATIVE_LONG, format_version);
@@ -113,11 +114,14 @@ void write_run_file(const std::filesystem::path& file,
     H5Gclose(g);
     std::set<int> indices;
     for (double k : all.at("stage")) indices.insert(static_cast<int>(k));
+    for (const auto& entry : stage_names) indices.insert(entry.first);
     const hid_t stages = H5Gcreate2(f, "stages", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     for (int k : indices) {
-      const std::string name = (k < 10 ? "0" : "") + std::to_string(k) + "_triaxial";
+      const auto named = stage_names.find(k);
+      const std::string stage = named != stage_names.end() ? named->second : "triaxial";
+      const std::string name = (k < 10 ? "0" : "") + std::to_string(k) + "_" + stage;
       const hid_t st = H5Gcreate2(stages, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      write_string_attribute(st, "name", "triaxial");
+      write_string_attribute(st, "name", stage);
       for (const char* a : {"start_step", "steps", "threads"})
         write_scalar_attribute(st, a, H5T_STD_I64LE, H5T_NATIVE_INT64, std::int64_t(1));
       for (const char* a : {"simulated_time", "wall_seconds"})

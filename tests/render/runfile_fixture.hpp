@@ -2,7 +2,9 @@
 // Writes small run.h5 files with the HDF5 C API, in the layout the solver writes
 // (root @format_version and @status = "completed", /snapshots/<name>, /series with step,
 // time and stage columns added when absent, a /stages group per stage index), so that the
-// renderer's tests do not depend on the solver.
+// renderer's tests do not depend on the solver. `stage_names` names the stage groups by
+// index (default "triaxial"); an entry whose index has no series row still gets its group,
+// as a stage that records no row (save_state) has one.
 
 #include <array>
 #include <cstdint>
@@ -34,7 +36,7 @@ struct FixtureSnapshot {
 void write_run_file(const std::filesystem::path& file,
                     const std::vector<FixtureSnapshot>& snapshots,
                     const std::map<std::string, std::vector<double>>& series = {},
-                    long format_version = 1);
+                    long format_version = 1, const std::map<int, std::string>& stage_names = {});
 
 // Three grains of radius 2.5e-5 m on the x axis at x = 0, 1e-4, 2e-4 m (surface gaps of
 // 5e-5 m: a drying-branch picture), with two menisci: (0,1) weak (1e-6 N) and thin,

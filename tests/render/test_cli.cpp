@@ -139,3 +139,27 @@ TEST(Cli, CurvesAcrossTwoRuns) {
   EXPECT_EQ(p.width, 400);
   EXPECT_EQ(p.height, 300);
 }
+
+// --stage takes a stage name as /stages names it: `triaxial` draws (exit 0, a PNG); a name
+// the run lacks is refused (exit 2) naming the run, the name and the stages the run has.
+TEST(Cli, CurvesStageByName) {
+  const auto dir = fresh_directory("cli-curves-stage");
+  const auto run = dir / "run.h5";
+  write_run_file(
+      run, {two_bridge_snapshot()},
+      {{"stage", {0, 0, 1, 1, 1}}, {"eps1", {0, 0.19, 0, 0.01, 0.02}}, {"q", {0, 0, 0, 4e4, 5e4}}},
+      1, {{0, "compact"}, {1, "triaxial"}});
+  const auto png = dir / "q.png";
+  const auto o =
+      run_cli("curves " + run.string() +
+                  " --x eps1 --y q --stage triaxial --width 400 --height 300 --out " + png.string(),
+              dir);
+  ASSERT_EQ(o.status, 0) << o.stderr_text;
+  EXPECT_EQ(read_png(png).width, 400);
+  const auto bad = dir / "bad.png";
+  const auto refused =
+      run_cli("curves " + run.string() + " --y q --stage oedometric --out " + bad.string(), dir);
+  expect_refused(refused, run.string() + ": --stage 'oedometric'", bad);
+  EXPECT_NE(refused.stderr_text.find("00_compact, 01_triaxial"), std::string::npos)
+      << refused.stderr_text;
+}
