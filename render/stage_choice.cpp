@@ -28,7 +28,8 @@ std::string stages_text(const Series& series, const std::set<int>& with_rows) {
   return out.empty() ? "none" : out;
 }
 
-bool all_digits(const std::string& s) {
+// A stage index as the schema allows it (0..99): one or two digits. Anything else is a name.
+bool is_index(const std::string& s) {
   return !s.empty() && s.size() <= 2 &&
          std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
@@ -51,7 +52,7 @@ std::optional<int> choose_stage(const Series& series, const std::string& request
   }
 
   std::optional<int> chosen;
-  if (all_digits(request)) {
+  if (is_index(request)) {
     chosen = std::stoi(request);
   } else {
     for (const auto& [index, name] : series.stage_names)

@@ -15,7 +15,7 @@ inline constexpr const char* kLoadingStageName = "triaxial";
 //   ""          the last loading stage: the last stage named `triaxial` that has series
 //               rows; without one, the last stage that has series rows;
 //   "all"       the whole series;
-//   "N"         stage index N (digits only);
+//   "N"         stage index N (one or two digits);
 //   "NN_name"   the stage whose /stages group is named so;
 //   "name"      the last stage with that name (a run may repeat a stage kind).
 // Throws InputError, naming the run, the request and the stages the run has, when the run
