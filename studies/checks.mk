@@ -59,6 +59,8 @@ ok_set = $(and $(filter-out =% %=,$(1)),$(findstring =,$(1)),\
 what_set := key=value overrides of the scene (a key of letters$(comma) digits$(comma) _ and \
   .$(comma) then =$(comma) then a TOML value)$(comma) separated by spaces$(comma) no spaces \
   inside one
+ok_flag = $(filter 0 1,$(1))
+what_flag := 0 or 1
 ok_state = $(filter dry wet,$(1))
 what_state := dry and/or wet
 ok_model = $(filter table exact toroidal,$(1))
