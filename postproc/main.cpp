@@ -20,6 +20,7 @@
 #include "postproc/run_summary.hpp"
 #include "postproc/stage_series.hpp"
 #include "postproc/swcc.hpp"
+#include "postproc/tables.hpp"
 #include "runfile/h5file.hpp"
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -51,17 +52,26 @@ int summary(const std::string& sample, const std::vector<std::string>& runs,
                 sample.c_str(), c.at("porosity").back(), c.at("p").back() / 1e3,
                 c.at("coordination").back());
   }
-  std::printf("%-48s %-16s %10s %10s %8s %8s %7s\n", "run", "group", "sigma3_kPa", "qpeak_kPa",
-              "eps1", "phi_deg", "peak");
+  // Columns sized to their cells (post::aligned_text): run paths have any length.
+  const auto number = [](const char* format, double v) {
+    char s[32];
+    std::snprintf(s, sizeof s, format, v);
+    return std::string(s);
+  };
+  std::vector<std::vector<std::string>> rows;
   for (const post::RunSummary& p : summaries) {
-    const std::string& path = p.path;
     const double phi =
         std::asin((p.sigma1_peak - p.sigma3_peak) / (p.sigma1_peak + p.sigma3_peak)) * 180 /
         std::numbers::pi;
-    std::printf("%-48s %-16s %10.3f %10.3f %8.4f %8.2f %7s\n", path.c_str(), p.key.label().c_str(),
-                p.confinement / 1e3, p.q_peak / 1e3, p.eps1_peak, phi,
-                p.peak_found ? "yes" : "NONE");
+    rows.push_back({p.path, p.key.label(), number("%.3f", p.confinement / 1e3),
+                    number("%.3f", p.q_peak / 1e3), number("%.4f", p.eps1_peak),
+                    number("%.2f", phi), p.peak_found ? "yes" : "NONE"});
   }
+  std::fputs(
+      post::aligned_text({"run", "group", "sigma3_kPa", "qpeak_kPa", "eps1", "phi_deg", "peak"},
+                         rows, {false, false, true, true, true, true, true})
+          .c_str(),
+      stdout);
   return 0;
 }
 

@@ -1,4 +1,5 @@
 #include "postproc/tables.hpp"
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -57,6 +58,38 @@ std::string csv_text(const std::vector<std::string>& header, const std::vector<R
     }
     out += "\n";
   }
+  return out;
+}
+
+std::string aligned_text(const std::vector<std::string>& header,
+                         const std::vector<std::vector<std::string>>& rows,
+                         const std::vector<bool>& flush_right) {
+  const std::size_t n = header.size();
+  if (flush_right.size() != n) throw std::logic_error("text table: one alignment per column");
+  // Characters, not bytes: a UTF-8 continuation byte (10xxxxxx) starts no character.
+  const auto width = [](const std::string& s) {
+    std::size_t w = 0;
+    for (unsigned char c : s) w += (c & 0xC0) != 0x80;
+    return w;
+  };
+  std::vector<std::size_t> widths(n);
+  for (std::size_t i = 0; i < n; ++i) widths[i] = width(header[i]);
+  for (const std::vector<std::string>& r : rows) {
+    if (r.size() != n) throw std::logic_error("text table: a row does not match its header");
+    for (std::size_t i = 0; i < n; ++i) widths[i] = std::max(widths[i], width(r[i]));
+  }
+  std::string out;
+  const auto line = [&](const std::vector<std::string>& cells) {
+    std::string l;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string pad(widths[i] - width(cells[i]), ' ');
+      if (i) l += "  ";
+      l += flush_right[i] ? pad + cells[i] : cells[i] + pad;
+    }
+    out += l.substr(0, l.find_last_not_of(' ') + 1) + "\n";
+  };
+  line(header);
+  for (const std::vector<std::string>& r : rows) line(r);
   return out;
 }
 

@@ -36,6 +36,14 @@ std::string json_string(const std::string& s); // quoted and escaped (RFC 8259)
 std::string json_number(double v);             // null when not finite
 std::string json_object(const Record& r, int indent = 0);
 
+/// A table for a terminal: every column as wide as its widest cell, header included
+/// (counted in UTF-8 characters), columns two blanks apart; a column marked in
+/// `flush_right` (numbers) is aligned right, the others left; no line ends in blanks.
+/// Every row must have one cell per header name (checked: a logic error otherwise).
+std::string aligned_text(const std::vector<std::string>& header,
+                         const std::vector<std::vector<std::string>>& rows,
+                         const std::vector<bool>& flush_right);
+
 /// Writes `text` to `path` through `path.part` and a rename; throws std::runtime_error
 /// naming the file when it cannot.
 void write_atomically(const std::filesystem::path& path, const std::string& text);

@@ -3,11 +3,12 @@
 # campaign layer on synthetic runs (under a few seconds together), and real run files made
 # by the solver in the test itself (pendular_post_run_tests: a few seconds).
 add_executable(pendular_post_tests test_mohr_coulomb.cpp test_peak.cpp test_campaign.cpp
-                                  test_accuracy.cpp)
+                                  test_accuracy.cpp test_text_table.cpp)
 target_link_libraries(pendular_post_tests PRIVATE pendular_post GTest::gtest_main)
 gtest_discover_tests(pendular_post_tests TEST_PREFIX postproc. DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 
-add_executable(pendular_post_run_tests test_run_file.cpp test_malformed_runs.cpp)
+add_executable(pendular_post_run_tests test_run_file.cpp test_malformed_runs.cpp
+                                       test_summary_table.cpp)
 target_link_libraries(pendular_post_run_tests PRIVATE pendular_post GTest::gtest_main)
 target_compile_definitions(pendular_post_run_tests PRIVATE
   PENDULAR_SOLVE="$<TARGET_FILE:pendular-solve>" PENDULAR_POST="$<TARGET_FILE:pendular-post>")
