@@ -37,9 +37,11 @@ has '^4 campaigns not shown (no run folder in RUNS): swcc triaxial hysteresis ac
 [ ! -e "$work/none" ] || fail "status made $work/none"
 
 # A flag is 0 or 1: other values are refused (exit 2), naming the variable and the value.
+# (The accuracy study's axes cut down: Make then reads its plan in a fraction of the time.)
+lean=(ACCURACY_STATES=dry ACCURACY_SIZES= ACCURACY_SAFETY= ACCURACY_INERTIAL= ACCURACY_FLOOR=)
 for v in 2 yes ""; do
   set +e
-  out=$(campaign "$runs" status STATUS_ALL="$v" 2>&1)
+  out=$(campaign "$runs" status "${lean[@]}" STATUS_ALL="$v" 2>&1)
   code=$?
   set -e
   [ "$code" -eq 2 ] || fail "STATUS_ALL='$v': exit $code, not 2: $out"
