@@ -6,4 +6,4 @@ target_include_directories(pendular_post PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(pendular_post PUBLIC pendular_runfile)
 
 add_executable(pendular-post main.cpp)
-target_link_libraries(pendular-post PRIVATE pendular_post CLI11::CLI11)
+target_link_libraries(pendular-post PRIVATE pendular_post pendular_build_info CLI11::CLI11)

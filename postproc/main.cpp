@@ -13,6 +13,7 @@
 //             and the cheapest settings within a tolerance (postproc/accuracy.hpp).
 // Exit status: 0 success, 2 bad input (a file, dataset or option; the message names it),
 // 1 anything else.
+#include "app/build_info.hpp"
 #include "postproc/accuracy.hpp"
 #include "postproc/campaign.hpp"
 #include "postproc/errors.hpp"
@@ -183,6 +184,8 @@ void add_run_options(CLI::App* cmd, post::RunOptions& o) {
 }
 int post_main(int argc, char** argv) {
   CLI::App app{"pendular-post: post-processing of pendular run files"};
+  app.set_version_flag("--version", pendular::version_line("pendular-post"),
+                       "print the code version, build type and instruction set, and exit");
   app.require_subcommand(1);
   int code = 0;
   std::string sample;

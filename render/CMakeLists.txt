@@ -52,4 +52,4 @@ add_executable(pendular-render
   cli/cmd_table.cpp
   cli/cmd_mohr.cpp
 )
-target_link_libraries(pendular-render PRIVATE pendular_render CLI11::CLI11)
+target_link_libraries(pendular-render PRIVATE pendular_render pendular_build_info CLI11::CLI11)

@@ -5,6 +5,17 @@ endif()
 
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
+# What the build is (code version, build type, instruction set): every executable's
+# --version and the run files' code_version. Only build_info.cpp reads the version header,
+# regenerated at every build, so a new commit recompiles that file alone.
+add_library(pendular_build_info STATIC app/build_info.cpp)
+target_include_directories(pendular_build_info PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pendular_build_info PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(pendular_build_info PRIVATE PENDULAR_BUILD_TYPE="$<CONFIG>"
+                                                       PENDULAR_MARCH="${PENDULAR_ARCH}")
+add_dependencies(pendular_build_info pendular_version)
+set_source_files_properties(app/build_info.cpp PROPERTIES OBJECT_DEPENDS ${PENDULAR_VERSION_HEADER})
+
 # The run-file format: schema, writer and reader. Knows nothing of the engine; the
 # post-processor and the renderer link only this.
 add_library(pendular_runfile STATIC
@@ -38,12 +49,8 @@ add_library(pendular_solver STATIC
   app/run_folder.cpp
   app/run_command.cpp)
 target_include_directories(pendular_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pendular_solver PUBLIC pendular_runfile pendular_bridge Eigen3::Eigen OpenMP::OpenMP_CXX CLI11::CLI11
+target_link_libraries(pendular_solver PUBLIC pendular_build_info pendular_runfile pendular_bridge Eigen3::Eigen OpenMP::OpenMP_CXX CLI11::CLI11
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-# Only run_command.cpp reads the version header, so a new commit recompiles that file alone.
-add_dependencies(pendular_solver pendular_version)
-set_source_files_properties(app/run_command.cpp PROPERTIES
-  INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated OBJECT_DEPENDS ${PENDULAR_VERSION_HEADER})
 vtk_module_autoinit(TARGETS pendular_solver MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 # The command line as a library: pendular-solve is its main(), and tests/fuzz drives it

@@ -50,6 +50,18 @@ gtest_discover_tests(pendular_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES T
 add_test(NAME cli.contract
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:pendular-solve> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.contract PROPERTIES TIMEOUT 300)
+# --version on every executable: code version, build type, instruction set.
+set(PENDULAR_VERSIONED_EXES $<TARGET_FILE:pendular-solve>)
+foreach(exe pendular-post pendular-render)
+  if(TARGET ${exe})
+    list(APPEND PENDULAR_VERSIONED_EXES $<TARGET_FILE:${exe}>)
+  endif()
+endforeach()
+add_test(NAME cli.version
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_version.sh ${CMAKE_SOURCE_DIR}
+                 ${PROJECT_VERSION} $<CONFIG> "${PENDULAR_ARCH}" ${CMAKE_CXX_COMPILER}
+                 ${PENDULAR_VERSIONED_EXES})
+set_tests_properties(cli.version PROPERTIES TIMEOUT 60)
 # Hostile scene input (output names, scene paths, control characters, clouds the generation
 # cannot place, repeated --set): refused before work.
 add_test(NAME cli.scene_input

@@ -3,6 +3,7 @@
 // Exit status: 0 success; 2 bad input (options, missing file/dataset/column, empty table,
 // unknown format version), with a message naming the culprit and no PNG written; 1 the
 // rendering itself failed.
+#include "app/build_info.hpp"
 #include "commands.hpp"
 
 #include "errors.hpp"
@@ -13,6 +14,8 @@ namespace {
 int render_main(int argc, char** argv) {
   using namespace pendular::render;
   CLI::App app{"pendular-render: figures of pendular runs without a display (OSMesa)"};
+  app.set_version_flag("--version", pendular::version_line("pendular-render"),
+                       "print the code version, build type and instruction set, and exit");
   app.require_subcommand(1);
   cli::Action action;
   cli::add_network_command(app, action);
@@ -22,6 +25,8 @@ int render_main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

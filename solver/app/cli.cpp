@@ -1,7 +1,8 @@
 // pendular-solve: the solver's command line. Subcommands: run (a scene), scene (the
-// effective scene after overrides), keys (the scene key reference), bridge (single liquid-bridge
-// questions, when built with the bridge library).
+// effective scene after overrides), keys (the scene key reference, plain or --markdown),
+// bridge (single liquid-bridge questions, when built with the bridge library); --version.
 #include "app/cli.hpp"
+#include "app/build_info.hpp"
 #include "app/run_command.hpp"
 #include "io/scene.hpp"
 #include "runfile/h5file.hpp"
@@ -16,6 +17,8 @@ namespace pendular::app {
 namespace {
 int parse_and_run(int argc, char** argv) {
   CLI::App app{"pendular-solve: DEM of wet granular media in the pendular regime"};
+  app.set_version_flag("--version", version_line("pendular-solve"),
+                       "print the code version, build type and instruction set, and exit");
   app.require_subcommand(1);
   int exit_code = 0;
 
@@ -52,9 +55,11 @@ int parse_and_run(int argc, char** argv) {
   });
 
   bool markdown = false;
-  CLI::App* keys_cmd = app.add_subcommand("keys", "print the scene key reference");
+  CLI::App* keys_cmd =
+      app.add_subcommand("keys", "print the scene key reference (plain text, one block per key)");
   keys_cmd->add_flag("--markdown", markdown, "as a Markdown table (docs/scenes.md)");
-  keys_cmd->callback([&] { std::cout << io::scene_keys_markdown(); });
+  keys_cmd->callback(
+      [&] { std::cout << (markdown ? io::scene_keys_markdown() : io::scene_keys_text()); });
 
 #ifdef PENDULAR_HAVE_BRIDGE_COMMAND
   bridge::add_bridge_command(app, exit_code);

@@ -1,4 +1,5 @@
 #include "app/run_command.hpp"
+#include "app/build_info.hpp"
 #include "app/run_folder.hpp"
 #include "engine/parallel.hpp"
 #include "io/progress.hpp"
@@ -19,8 +20,6 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
-
-#include "pendular_version.hpp" // generated at build time: PENDULAR_VERSION
 
 namespace pendular::app {
 
@@ -302,7 +301,7 @@ int run_scene(const RunOptions& o) {
 
   // ---- The run. ----
   Log log(o.out_dir + "/run.log");
-  log.line("pendular-solve %s: run %s -> %s, %d thread(s)%s%s", PENDULAR_VERSION,
+  log.line("pendular-solve %s: run %s -> %s, %d thread(s)%s%s", code_version(),
            o.scene_path.c_str(), o.out_dir.c_str(), o.threads,
            o.from_state.empty() ? "" : ", from ", o.from_state.c_str());
   if (!removed.empty()) {
@@ -317,7 +316,7 @@ int run_scene(const RunOptions& o) {
   std::string status = runfile::kStatusCompleted;
   try {
     writer.emplace(run_path);
-    writer->set_attr("code_version", std::string(PENDULAR_VERSION));
+    writer->set_attr("code_version", std::string(code_version()));
     writer->set_attr("scene", scene.text);
     writer->set_attr("scene_origin", o.scene_path);
     writer->set_attr("threads", std::int64_t(o.threads));

@@ -164,7 +164,8 @@ const std::vector<KeySpec>& key_table() {
        false,
        false,
        {},
-       "stop the run after this many steps of its own, counted from its start, also from a --from state (0: no limit)"},
+       "stop the run after this many steps of its own, counted from its start, also from a --from "
+       "state (0: no limit)"},
       {"generation.solid_fraction",
        Type::Real,
        "-",
@@ -1229,17 +1230,51 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   return parse_scene(text, path, overrides);
 }
 
+namespace {
+// One row of the key reference as text, shared by the Markdown and the plain renderings.
+struct KeyRow {
+  std::string name, type, units, default_value, allowed, meaning;
+  bool default_is_key = false; // default_value names another key ("same as" it)
+};
+
+std::vector<KeyRow> key_rows() {
+  std::vector<KeyRow> rows;
+  for (const KeySpec& k : key_table()) {
+    const std::string def = k.default_value;
+    const bool is_key = def[0] == '=';
+    rows.push_back({k.name, type_name(k.type), k.units, is_key ? def.substr(1) : def, range_text(k),
+                    k.doc, is_key});
+  }
+  return rows;
+}
+} // namespace
+
 std::string scene_keys_markdown() {
   std::ostringstream s;
   s << "| key | type | units | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
-  for (const KeySpec& k : key_table()) {
-    std::string def = k.default_value;
-    if (def[0] == '=')
-      def = "same as `" + def.substr(1) + "`";
-    else
-      def = "`" + def + "`";
-    s << "| `" << k.name << "` | " << type_name(k.type) << " | " << k.units << " | " << def << " | "
-      << range_text(k) << " | " << k.doc << " |\n";
+  for (const KeyRow& r : key_rows()) {
+    const std::string def =
+        r.default_is_key ? "same as `" + r.default_value + "`" : "`" + r.default_value + "`";
+    s << "| `" << r.name << "` | " << r.type << " | " << r.units << " | " << def << " | "
+      << r.allowed << " | " << r.meaning << " |\n";
+  }
+  return s.str();
+}
+
+// One block per key, its fields labelled and aligned: the meaning and the allowed range run
+// long, so columns side by side would not fit a terminal's width.
+std::string scene_keys_text() {
+  std::ostringstream s;
+  bool first = true;
+  for (const KeyRow& r : key_rows()) {
+    if (!first) s << "\n";
+    first = false;
+    s << r.name << "\n"
+      << "  type     " << r.type << "\n"
+      << "  units    " << r.units << "\n"
+      << "  default  " << (r.default_is_key ? "same as " : "") << r.default_value << "\n"
+      << "  allowed  " << r.allowed << "\n"
+      << "  meaning  " << r.meaning << "\n";
   }
   return s.str();
 }

@@ -92,5 +92,7 @@ inline constexpr std::size_t kMaxSceneBytes = 1 << 20;
 
 /// The key reference as a Markdown table (docs/scenes.md).
 std::string scene_keys_markdown();
+/// The same rows as plain text for a terminal: one block per key, its fields labelled.
+std::string scene_keys_text();
 
 } // namespace pendular::io

@@ -51,5 +51,13 @@ fi
 check "docs/scenes.md holds the current key table" \
   bash -c "diff <('$SOLVE' keys --markdown) <(sed -n '/^| key |/,/^\$/p' '$SRC/docs/scenes.md' | sed '/^\$/d')"
 check "keys --markdown lists every key" bash -c "'$SOLVE' keys --markdown | grep -q 'loading.max_axial_strain'"
+# Plain keys is for a terminal: no table rows, and one block per key, each headed by its
+# bare name, in the order of the Markdown table (which docs/scenes.md pins above).
+"$SOLVE" keys > "$T/keys.txt"
+check "keys exits 0" test $? -eq 0
+check "plain keys is not Markdown" bash -c "! grep -qE '^\||\`' '$T/keys.txt'"
+check "plain keys lists every key, in order" bash -c "diff <('$SOLVE' keys --markdown | sed -n 's/^| \`\([^\`]*\)\` |.*/\1/p') <(grep -E '^[a-z_.]+\$' '$T/keys.txt')"
+check "plain keys gives each key its type, units, default, range and meaning" \
+  test "$(grep -cE '^  (type|units|default|allowed|meaning) ' "$T/keys.txt")" -eq "$((5 * $(grep -cE '^[a-z_.]+$' "$T/keys.txt")))"
 
 finish
