@@ -164,8 +164,7 @@ const std::vector<KeySpec>& key_table() {
        false,
        false,
        {},
-       "stop the run after this many steps of its own, counted from its start, also from a --from "
-       "state (0: no limit)"},
+       "stop the run after this many steps of its own, counted from its start, also from a --from state (0: no limit)"},
       {"generation.solid_fraction",
        Type::Real,
        "-",
