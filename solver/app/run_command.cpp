@@ -100,8 +100,7 @@ int refuse(const std::string& message) {
 // The stages, in order, recording into `writer` (and VTK); `status` becomes step_limit when
 // engine.max_steps stops a stage. Throws on a numerical failure or a failed write.
 void run_stages(const RunOptions& o, const io::Scene& scene, Simulation& sim,
-                runfile::RunWriter& writer, io::TerminalProgress& progress, Log& log,
-                std::string& status) {
+                runfile::RunWriter& writer, io::Progress& progress, Log& log, std::string& status) {
   const auto& stages = scene.stages;
   io::RunRecorder recorder(writer, stages, o.out_dir, scene.output.vtk, scene.capillary.enabled);
   loading::StageDriver driver(sim, &recorder, &progress, scene.engine.max_steps,
@@ -313,7 +312,9 @@ int run_scene(const RunOptions& o) {
   const std::string run_path = o.out_dir + "/run.h5";
   h5::QuietErrors quiet_hdf5; // failures are reported in one line, with the system's reason
   std::optional<runfile::RunWriter> writer;
-  io::TerminalProgress progress(!o.quiet);
+  // Progress lines go to run.log whether or not the run is quiet: batch runs pass --quiet.
+  io::Progress progress(!o.quiet, scene.output.progress_interval,
+                        [&log](const std::string& text) { log.line("%s", text.c_str()); });
   std::string status = runfile::kStatusCompleted;
   try {
     writer.emplace(run_path);

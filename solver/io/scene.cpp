@@ -407,6 +407,16 @@ const std::vector<KeySpec>& key_table() {
        false,
        {},
        "Δε1 between triaxial snapshots (0: stage ends only)"},
+      {"output.progress_interval",
+       Type::Real,
+       "s",
+       "30",
+       0,
+       86400,
+       false,
+       false,
+       {},
+       "wall-clock seconds between progress lines in run.log (0: none)"},
       {"output.vtk",
        Type::Boolean,
        "-",
@@ -1120,7 +1130,8 @@ Scene parse_scene(const std::string& toml_text, const std::string& origin,
                real("loading.servo_integral_gain"), real("loading.servo_speed_factor")};
   s.output = {integer("output.series_interval"), real("output.snapshot_strain_interval"),
               std::get<bool>(values.at("output.vtk")),
-              std::get<std::string>(values.at("output.state_file"))};
+              std::get<std::string>(values.at("output.state_file")),
+              real("output.progress_interval")};
 
   s.capillary.enabled = seen.count("capillary") > 0;
   for (const std::string& g : given) s.capillary.enabled |= g.rfind("capillary.", 0) == 0;

@@ -73,6 +73,7 @@ struct Scene {
     double snapshot_strain_interval;
     bool vtk;
     std::string state_file;
+    double progress_interval; // s of wall clock between run.log progress lines, 0: none
   } output;
 
   /// The effective scene as TOML (every key, defaults included): what the run ran.

@@ -1,4 +1,5 @@
 #include "loading/equilibrium.hpp"
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -39,7 +40,11 @@ StageEnd equilibrate_isotropic(StageDriver& d, const EquilibriumParams& p) {
         std::snprintf(detail, sizeof detail, "σ = %.3g/%.3g/%.3g Pa, unbalanced %.3g",
                       sim.walls.stress(0), sim.walls.stress(1), sim.walls.stress(2),
                       sim.unbalanced_force_ratio());
-        d.progress(-1.0, detail);
+        double error = 0.0; // what stable() compares with the tolerance, worst axis
+        for (int a = 0; a < 3; ++a)
+          error =
+              std::max(error, std::abs(sim.walls.stress(a) - p.target_stress) / p.target_stress);
+        d.progress_error(error, p.stress_tolerance, detail, start);
       }
     }
   }

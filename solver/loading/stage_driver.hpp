@@ -36,6 +36,15 @@ public:
   virtual ~ProgressSink() = default;
   virtual void report(const std::string& stage, double fraction, const std::string& detail,
                       std::int64_t step) = 0;
+  /// An equilibrium's convergence: the stress error max |σ − target|/target over the servoed
+  /// axes and the tolerance it must fall below, from the equilibrium that began at step
+  /// `equilibrium_start` (a stage may hold several, e.g. a suction path's levels).
+  virtual void report_error(const std::string& stage, double error, double tolerance,
+                            const std::string& detail, std::int64_t step,
+                            std::int64_t equilibrium_start) {
+    (void)error, (void)tolerance, (void)equilibrium_start;
+    report(stage, -1.0, detail, step);
+  }
 };
 
 /// A stage could not reach its goal (e.g. no stable state within equilibrium.max_steps).
@@ -66,6 +75,11 @@ public:
   void sample();
   void snapshot(const std::string& label);
   void progress(double fraction, const std::string& detail);
+  void progress_error(double error, double tolerance, const std::string& detail,
+                      std::int64_t equilibrium_start) {
+    if (progress_)
+      progress_->report_error(name_, error, tolerance, detail, sim_.step_count, equilibrium_start);
+  }
 
   Measurements measure() const;
   const std::string& stage_name() const { return name_; }
