@@ -55,6 +55,10 @@ set_tests_properties(cli.contract PROPERTIES TIMEOUT 300)
 add_test(NAME cli.scene_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scene_input.sh $<TARGET_FILE:pendular-solve> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.scene_input PROPERTIES TIMEOUT 120)
+# Progress lines in run.log and the stages' ETA (tests/cli/test_progress.sh).
+add_test(NAME cli.progress
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_progress.sh $<TARGET_FILE:pendular-solve> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.progress PROPERTIES TIMEOUT 120)
 # Faults: concurrent runs, full disks, kills, read-only --out (tests/faults).
 add_subdirectory(faults)
 
