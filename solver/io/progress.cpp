@@ -28,12 +28,17 @@ void Progress::report(const std::string& stage, double fraction, const std::stri
                       std::int64_t step) {
   if (!terminal_ && !(log_interval_ > 0)) return;
   const auto now = Clock::now();
-  if (stage != stage_) begin_stage(stage, step, now);
+  if (stage != stage_) {
+    begin_stage(stage, step, now);
+    first_fraction_ = fraction;
+  }
   std::string eta = "ETA ?";
-  if (fraction > 0.0 && fraction <= 1.0) {
+  // The clock starts at the stage's first report: the fraction done since then is f − f0.
+  if (fraction > first_fraction_ && first_fraction_ >= 0.0 && fraction <= 1.0) {
     const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
     char text[48];
-    std::snprintf(text, sizeof text, "ETA %.3g s", elapsed * (1.0 - fraction) / fraction);
+    std::snprintf(text, sizeof text, "ETA %.3g s",
+                  elapsed * (1.0 - fraction) / (fraction - first_fraction_));
     eta = text;
   }
   emit(stage, step, detail, eta, now);

@@ -7,13 +7,14 @@
 // an ETA. The clock is read only when a stage reports (every 500 steps in triaxial, every
 // 20 stability checks in an equilibrium), never per step; nothing here touches the state.
 //
-// ETA. A stage with a known fraction f of its goal (triaxial: ε1/ε1_max) extrapolates its
-// elapsed time linearly: t·(1 − f)/f. An equilibrium (compaction, friction, wetting)
-// reports its stress error e = max over axes of |σ − σ_target|/σ_target and the tolerance;
-// its ETA fits ln e against the step over the last kErrorWindow reports and extrapolates
-// to ln tolerance at the stage's steps/s, assuming the recent exponential decay continues.
-// When that is not honest (too few reports, the error not decreasing, the error already
-// under the tolerance while the unbalanced force settles) the line says so in words.
+// ETA. A stage with a known fraction f of its goal (triaxial: ε1/ε1_max) extrapolates
+// linearly: t·(1 − f)/(f − f0), t and f0 from the stage's first report. An equilibrium
+// (compaction, friction, wetting) reports its stress error e = max over axes of
+// |σ − σ_target|/σ_target and the tolerance; its ETA fits ln e against the step over the
+// last kErrorWindow reports and extrapolates to ln tolerance at the stage's steps/s,
+// assuming the recent exponential decay goes on. When that is not honest (too few reports,
+// the error not decreasing, the error already under the tolerance while the unbalanced
+// force settles) the line says so in words.
 #include "loading/stage_driver.hpp"
 #include <chrono>
 #include <functional>
@@ -57,6 +58,7 @@ private:
   std::string stage_;
   Clock::time_point stage_start_, last_terminal_, last_log_;
   std::int64_t stage_first_step_ = 0;
+  double first_fraction_ = -1.0; // the fraction at the stage's first report
   std::int64_t equilibrium_start_ = -1;
   std::vector<ErrorPoint> errors_; // this equilibrium's recent reports, oldest first
   bool line_open_ = false;

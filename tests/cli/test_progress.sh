@@ -47,9 +47,11 @@ check "every progress line has the documented format" \
 check "progress lines of a stage lie between its start and end lines" \
   bash -c "awk '/starts at step/ { s = \$4 } /progress: stage/ && \$4 != s { bad = 1 } END { exit bad }' '$LOG'"
 
-# Triaxial ETA: elapsed·(1 − f)/f with f = ε1/ε1_max; at a steady step rate it falls from
-# ~9 t (f ≈ 0.1) to ~0.03 t (f ≈ 0.97): the last is below a quarter of the first whatever
-# the machine's speed; every value a finite number.
+# Triaxial ETA: t·(1 − f)/(f − f0), f = ε1/ε1_max, t and f0 since the stage's first report;
+# at a steady step rate that is the time left, (1 − f)/(df/dt): from 0.9/(df/dt) at the
+# first line (f ≈ 0.1) to 0.02/(df/dt) at the last (f ≈ 0.98), so the last is below a
+# quarter of the first whatever the machine's speed (a rate varying 9-fold would be needed
+# to break it); every value a finite number.
 grep "progress: stage 'triaxial'" "$LOG" | sed -n 's/.*ETA \([0-9.e+-]*\) s$/\1/p' > "$T/eta"
 check "every triaxial line has a numeric ETA" test "$(wc -l < "$T/eta")" -eq "$got_triaxial"
 check "triaxial ETA is finite and falls (last < first/4)" \
